@@ -1,0 +1,36 @@
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "arcid/fitters/registry.hpp"
+#include "commands.hpp"
+
+namespace arcid::cli {
+
+void add_list_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("list", "List every registered method");
+  static bool json = false;
+  cmd->add_flag("--json", json, "Machine-readable output");
+  cmd->callback([&exit_code] {
+    if (json) {
+      nlohmann::ordered_json out;
+      out["circle2"] = nlohmann::ordered_json::array();
+      for (const auto& m : circle2_methods()) {
+        out["circle2"].push_back({{"name", m.name},
+                                  {"family", to_string(m.family)},
+                                  {"min_points", m.min_points},
+                                  {"reference", m.reference}});
+      }
+      std::cout << out.dump(2) << '\n';
+    } else {
+      std::cout << "2D circle fitters (arcid fit2d --method NAME):\n";
+      for (const auto& m : circle2_methods()) {
+        std::cout << "  " << std::left << std::setw(14) << m.name << std::setw(11)
+                  << to_string(m.family) << "min " << m.min_points << "  " << m.reference << '\n';
+      }
+    }
+    exit_code = 0;
+  });
+}
+
+}  // namespace arcid::cli

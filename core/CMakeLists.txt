@@ -1,0 +1,3 @@
+arcid_add_module(core
+  SOURCES src/status.cpp src/types.cpp src/normalize.cpp src/residuals.cpp src/csv.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

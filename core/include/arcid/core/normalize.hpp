@@ -1,0 +1,64 @@
+// Normalize → fit → denormalize (cf. PoseLib's normalize_points): subtract the centroid and divide
+// by the rms distance from it, so algebraic fits see O(1) coordinates whatever the user's offset
+// and units. Tolerances inside fitters are then relative by construction.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "arcid/core/types.hpp"
+
+namespace arcid {
+
+template <int Dim>
+struct Normalization {
+  Eigen::Matrix<double, Dim, 1> centroid = Eigen::Matrix<double, Dim, 1>::Zero();
+  double scale = 1.0;  // rms distance of the points from the centroid (0 if all coincide)
+
+  // x_normalized = (x − centroid) / scale
+  Eigen::Matrix<double, Dim, Eigen::Dynamic> apply(
+      const Eigen::Ref<const Eigen::Matrix<double, Dim, Eigen::Dynamic>>& points) const {
+    return (points.colwise() - centroid) / scale;
+  }
+  Eigen::Matrix<double, Dim, 1> unapply(const Eigen::Matrix<double, Dim, 1>& normalized) const {
+    return centroid + scale * normalized;
+  }
+};
+
+using Normalization2 = Normalization<2>;
+using Normalization3 = Normalization<3>;
+
+// Centroid and rms radius of the points in one pass. Sums are taken relative to the first point,
+// so a large common offset does not cancel away the spread (the shift is at most the data's
+// diameter). Exactness is not needed here: the same centroid and scale are used both ways.
+template <int Dim>
+Normalization<Dim> compute_normalization(
+    const Eigen::Ref<const Eigen::Matrix<double, Dim, Eigen::Dynamic>>& points) {
+  Normalization<Dim> n;
+  if (points.cols() == 0) return n;
+  const Eigen::Matrix<double, Dim, 1> origin = points.col(0);
+  Eigen::Matrix<double, Dim, 1> sum = Eigen::Matrix<double, Dim, 1>::Zero();
+  double sum_sq = 0.0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Matrix<double, Dim, 1> d = points.col(i) - origin;
+    sum += d;
+    sum_sq += d.squaredNorm();
+  }
+  const auto count = static_cast<double>(points.cols());
+  const Eigen::Matrix<double, Dim, 1> mean = sum / count;
+  n.centroid = origin + mean;
+  n.scale = std::sqrt(std::max(0.0, sum_sq / count - mean.squaredNorm()));
+  return n;
+}
+
+// Maps a circle fitted in normalized coordinates back to the input frame.
+inline Circle2 denormalize(const Circle2& c, const Normalization2& n) {
+  return {n.unapply(c.center), c.radius * n.scale};
+}
+
+// Relative spread below which points count as coincident: the rms radius is then at the level of
+// rounding error of the coordinates themselves (a few ulps of the largest magnitude).
+bool points_coincide(double scale, double max_abs_coordinate);
+
+}  // namespace arcid

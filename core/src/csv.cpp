@@ -1,0 +1,113 @@
+#include "arcid/core/csv.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace arcid {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::optional<double> parse_double(std::string_view field) {
+  field = trim(field);
+  if (field.empty()) return std::nullopt;
+  if (field.front() == '+') field.remove_prefix(1);
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (ec != std::errc() || ptr != field.data() + field.size()) return std::nullopt;
+  return value;
+}
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+template <int Dims>
+Eigen::Matrix<double, Dims, Eigen::Dynamic> read_file(const std::string& path) {
+  Eigen::MatrixXd m;
+  if (path == "-") {
+    m = read_points_csv(std::cin, Dims, "<stdin>");
+  } else {
+    std::ifstream in(path);
+    if (!in) throw CsvError(path, 0, "cannot open file");
+    m = read_points_csv(in, Dims, path);
+  }
+  return m;
+}
+
+}  // namespace
+
+CsvError::CsvError(const std::string& source, int line, const std::string& what)
+    : std::runtime_error(source + ":" + std::to_string(line) + ": " + what), line_(line) {}
+
+Eigen::MatrixXd read_points_csv(std::istream& in, int dims, const std::string& source_name) {
+  std::vector<double> values;
+  std::string raw;
+  int line_number = 0;
+  bool seen_content = false;
+  while (std::getline(in, raw)) {
+    ++line_number;
+    std::string_view line = raw;
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) {
+      line = line.substr(0, hash);
+    }
+    line = trim(line);
+    if (line.empty()) continue;
+    const auto fields = split_fields(line);
+    std::vector<double> row;
+    row.reserve(fields.size());
+    bool numeric = true;
+    for (const auto f : fields) {
+      const auto v = parse_double(f);
+      if (!v) {
+        numeric = false;
+        break;
+      }
+      row.push_back(*v);
+    }
+    if (!numeric) {
+      // Only the first content line may be a header, and only if no field parses as a number.
+      bool any_number = false;
+      for (const auto f : fields) any_number = any_number || parse_double(f).has_value();
+      if (!seen_content && !any_number) {
+        seen_content = true;
+        continue;
+      }
+      throw CsvError(source_name, line_number,
+                     "expected " + std::to_string(dims) + " numeric fields, got '" +
+                         std::string(line) + "'");
+    }
+    if (static_cast<int>(row.size()) != dims) {
+      throw CsvError(source_name, line_number,
+                     "expected " + std::to_string(dims) + " fields, got " +
+                         std::to_string(row.size()));
+    }
+    seen_content = true;
+    values.insert(values.end(), row.begin(), row.end());
+  }
+  if (in.bad()) throw CsvError(source_name, line_number, "read error");
+  const auto n = static_cast<Eigen::Index>(values.size()) / dims;
+  return Eigen::Map<const Eigen::MatrixXd>(values.data(), dims, n);
+}
+
+Eigen::Matrix2Xd read_points2(const std::string& path) { return read_file<2>(path); }
+Eigen::Matrix3Xd read_points3(const std::string& path) { return read_file<3>(path); }
+
+}  // namespace arcid

@@ -1,0 +1,27 @@
+// The calling convention of every 2D circle fitter:
+//
+//   Circle2Fit fit_circle_<name>(Points2 points, const <Name>Options& options = {});
+//
+// `points` is 2×n (one point per column) in any unit; the circle comes back in the same unit
+// and frame. No exceptions: every outcome is a FitStatus in `summary`. When
+// `summary.output_written` is false the circle is NaN.
+//
+// `summary.final_cost` is the method's own objective at the solution, evaluated on the normalized
+// data (centroid at the origin, rms distance 1 from it), so it is unit-free: Σ(r_i − R)² for
+// geometric fits, the algebraic objective 𝐀ᵀM𝐀/𝐀ᵀN𝐀 (mean over points) for algebraic ones.
+#pragma once
+
+#include "arcid/core/status.hpp"
+#include "arcid/core/types.hpp"
+
+namespace arcid {
+
+struct Circle2Fit {
+  Circle2 circle;
+  FitSummary summary;
+};
+
+// Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
+enum class Circle2Start { hyper, taubin, kasa, pratt };
+
+}  // namespace arcid

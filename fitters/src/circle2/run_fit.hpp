@@ -1,0 +1,73 @@
+// Shared prologue/epilogue of the 2D fitters (internal): validate → normalize → fit → check →
+// denormalize. Each fitter supplies only its kernel, which works in normalized coordinates
+// (centroid at 0, rms radius 1), so thresholds inside kernels are relative by construction.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "arcid/core/normalize.hpp"
+#include "arcid/core/points.hpp"
+#include "arcid/fitters/circle2_fit.hpp"
+
+namespace arcid::detail {
+
+// Beyond this radius (in units of the data's rms spread) the curvature 1/R is below 1e-12 and,
+// known only to absolute accuracy ~1e-16, has fewer than four significant digits: the points are
+// collinear for every practical purpose and no finite circle is reported.
+inline constexpr double kMaxNormalizedRadius = 1e12;
+
+// A normalized-coordinate circle is acceptable when finite and within kMaxNormalizedRadius.
+inline bool plausible_normalized_circle(const Circle2& c) {
+  return c.center.allFinite() && std::isfinite(c.radius) && c.radius > 0.0 &&
+         c.radius <= kMaxNormalizedRadius && c.center.norm() <= 2.0 * kMaxNormalizedRadius;
+}
+
+// Kernel: Circle2Fit kernel(Points2 points, const Normalization2& normalization), returning the
+// circle in normalized coordinates. Kernels read the raw points through the normalization so no
+// normalized copy is needed unless the method wants one.
+template <typename Kernel>
+Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& kernel) {
+  Circle2Fit out;
+  if (auto bad = check_points(points, min_points)) {
+    out.summary = *bad;
+    return out;
+  }
+  const Normalization2 norm = compute_normalization<2>(points);
+  if (points_coincide(norm.scale, points.cwiseAbs().maxCoeff())) {
+    out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
+    return out;
+  }
+  Circle2Fit fit = kernel(points, norm);
+  if (!fit.summary.output_written) {
+    out.summary = fit.summary;
+    return out;
+  }
+  if (!plausible_normalized_circle(fit.circle)) {
+    out.summary = fit_failure(FitStatus::degenerate_input,
+                              "points are collinear: no finite circle fits them",
+                              fit.summary.iterations);
+    return out;
+  }
+  out.circle = denormalize(fit.circle, norm);
+  out.summary = fit.summary;
+  if (!out.circle.center.allFinite() || !std::isfinite(out.circle.radius)) {
+    out.summary = fit_failure(FitStatus::numerical_failure, "result overflows the input's range",
+                              fit.summary.iterations);
+    out.circle = Circle2{};
+  }
+  return out;
+}
+
+// The algebraic circle A·z + B·u + C·v + D = 0 (METHODS.md §1) as a circle; NaN radius when
+// A = 0 or R² < 0 (rejected by plausible_normalized_circle).
+inline Circle2 circle_from_algebraic(const Eigen::Vector4d& coeffs) {
+  const double A = coeffs[0], B = coeffs[1], C = coeffs[2], D = coeffs[3];
+  Circle2 c;
+  c.center = Eigen::Vector2d(-B / (2.0 * A), -C / (2.0 * A));
+  const double r2 = (B * B + C * C - 4.0 * A * D) / (4.0 * A * A);
+  c.radius = r2 >= 0.0 ? std::sqrt(r2) : kNaN;
+  return c;
+}
+
+}  // namespace arcid::detail

@@ -1,0 +1,17 @@
+include(ArcidTesting)
+find_package(Boost 1.74 REQUIRED COMPONENTS random)
+
+add_library(arcid_test_support STATIC support/arcs.cpp)
+target_include_directories(arcid_test_support PUBLIC support)
+target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest::gtest)
+arcid_set_warnings(arcid_test_support)
+
+arcid_add_test(test_core
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp
+  LIBS arcid::core)
+arcid_add_test(test_fitters_circle2
+  SOURCES fitters/test_circle2_registry.cpp
+  LIBS arcid::fitters)
+
+add_subdirectory(apps)
+add_subdirectory(install)
