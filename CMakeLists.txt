@@ -13,6 +13,7 @@ find_package(Ceres 2.1 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(fitters)
+add_subdirectory(kinematics)
 if(ARCID_BUILD_APPS)
   add_subdirectory(apps)
 endif()

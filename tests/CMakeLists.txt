@@ -7,7 +7,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp

@@ -1,0 +1,3 @@
+arcid_add_module(kinematics
+  SOURCES src/transform.cpp
+  PUBLIC_DEPS arcid::core)
