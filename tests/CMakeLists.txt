@@ -12,6 +12,9 @@ arcid_add_test(test_core
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp
   LIBS arcid::fitters)
+arcid_add_test(test_kinematics
+  SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp
+  LIBS arcid::kinematics)
 
 add_subdirectory(apps)
 add_subdirectory(install)

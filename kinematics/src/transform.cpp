@@ -3,7 +3,8 @@
 namespace arcid {
 
 Transform3 rotation_about_line(const Axis3& line, double angle) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, line.direction.normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(angle, line.direction.normalized()).toRotationMatrix();
   Transform3 T = Transform3::Identity();
   T.linear() = R;
   T.translation() = line.point - R * line.point;
