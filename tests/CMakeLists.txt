@@ -16,5 +16,9 @@ arcid_add_test(test_kinematics
   SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp
   LIBS arcid::kinematics)
 
+arcid_add_test(test_kinematics_robot
+  SOURCES kinematics/test_robot_kinematics.cpp
+  LIBS arcid::kinematics Boost::random)
+
 add_subdirectory(apps)
 add_subdirectory(install)

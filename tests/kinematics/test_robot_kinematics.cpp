@@ -1,0 +1,196 @@
+// Robot geometry, D-H chain and position kinematics against KINEMATICS.md §2.1-2.3 and against
+// independent forms of the same model.
+#include <gtest/gtest.h>
+
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot_kinematics.hpp"
+#include "eigen_assert.hpp"
+
+namespace arcid {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// KINEMATICS.md prints 4 decimals: half a unit of the last place.
+constexpr double kPrinted4 = 5e-5;
+// and angles to 0.01° (θ°, α) or 0.001° for the neutral offsets where 2 decimals are given.
+constexpr double kPrintedDeg = 0.005;
+
+RobotGeometry geometry(StjReading reading, double d1 = 0.0483, double d2 = 0.0729) {
+  RobotGeometry g = with_settings(seed_robot_geometry(), d1, d2);
+  g.stj_reading = reading;
+  return g;
+}
+
+TEST(RobotGeometry, StjDirectionsOfTheThreeReadings) {
+  ARCID_EXPECT_NEAR(stj_direction(StjReading::literal, 23, 41),
+                    Eigen::Vector3d(0.6457, 0.3907, 0.6561), kPrinted4);
+  ARCID_EXPECT_NEAR(stj_direction(StjReading::elevation, 23, 41),
+                    Eigen::Vector3d(0.6947, 0.2949, 0.6561), kPrinted4);
+  ARCID_EXPECT_NEAR(stj_direction(StjReading::projections, 23, 41),
+                    Eigen::Vector3d(0.7187, 0.3051, 0.6248), kPrinted4);
+  for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
+    const Eigen::Vector3d u = stj_direction(r, 23, 41);
+    EXPECT_NEAR(u.norm(), 1.0, 1e-15);
+    EXPECT_EQ(stj_reading_from_string(to_string(r)), r);
+  }
+  // The literal reading's defining property: the line-plane angles are the given ones.
+  const Eigen::Vector3d u = stj_direction(StjReading::literal, 23, 41);
+  EXPECT_NEAR(std::asin(u.y()), 23 * kDegree, 1e-15);
+  EXPECT_NEAR(std::asin(u.z()), 41 * kDegree, 1e-15);
+  EXPECT_FALSE(stj_reading_from_string("Q").has_value());
+}
+
+TEST(RobotGeometry, SeedDefaultsAndAxes) {
+  const RobotGeometry g = seed_robot_geometry();
+  EXPECT_EQ(g.stj_reading, StjReading::literal);
+  EXPECT_TRUE(g.d1_range.contains(g.d1));
+  EXPECT_TRUE(g.d2_range.contains(g.d2));
+  const Axis3 uaj = uaj_axis(g);
+  ARCID_EXPECT_NEAR(uaj.point, Eigen::Vector3d(0, 0, 0.5), 0.0);
+  ARCID_EXPECT_NEAR(uaj.direction, Eigen::Vector3d(0, -1, 0), 0.0);
+  const Axis3 stj = stj_axis_neutral(g);
+  ARCID_EXPECT_NEAR(stj.point, Eigen::Vector3d(-0.0483, 0, 0.5 - 0.0729), 1e-16);
+  ARCID_EXPECT_NEAR(stj.direction, -stj_direction(StjReading::literal, 23, 41), 0.0);
+}
+
+TEST(RobotGeometry, GrueblerMobilityIsTwoWithTheSlideLocked) {
+  const RobotMobility m = robot_mobility();
+  EXPECT_EQ(m.mobility, 2);
+  EXPECT_EQ(m.seed_mobility, 2);
+  EXPECT_EQ(m.free_slide_mobility, 3);
+  EXPECT_EQ(grubler_mobility(8, 9, 14), 2);  // the seed's own count
+}
+
+struct DhTableRow {
+  StjReading reading;
+  double theta1_deg, d1, a1, alpha1_deg, theta2_deg, d2, a2;
+};
+
+TEST(RobotChain, RowsFromTheAxisLinesMatchKinematicsTable) {
+  // KINEMATICS.md §2.3, mean D1 = 4.83 cm, D2 = 7.29 cm.
+  const DhTableRow table[] = {
+      {StjReading::literal, -134.54, -0.0364, 0.0167, 67.00, 21.03, 0.0621, 0.0369},
+      {StjReading::elevation, -136.64, -0.0263, 0.0198, 72.85, 17.34, 0.0556, 0.0347},
+      {StjReading::projections, -139.00, -0.0270, 0.0233, 72.24, 19.34, 0.0538, 0.0336},
+  };
+  for (const DhTableRow& t : table) {
+    SCOPED_TRACE(std::string(to_string(t.reading)));
+    const RobotChain c = robot_chain(geometry(t.reading));
+    EXPECT_NEAR(c.rows[0].theta / kDegree, t.theta1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.rows[0].d, t.d1, kPrinted4);
+    EXPECT_NEAR(c.rows[0].a, t.a1, kPrinted4);
+    EXPECT_NEAR(c.rows[0].alpha / kDegree, t.alpha1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.rows[1].theta / kDegree, t.theta2_deg, kPrintedDeg);
+    EXPECT_NEAR(c.rows[1].d, t.d2, kPrinted4);
+    EXPECT_NEAR(c.rows[1].a, t.a2, kPrinted4);
+    EXPECT_NEAR(c.rows[1].alpha, 0.0, 1e-15);  // z₂ ∥ z₁
+    EXPECT_EQ(c.kinds[0], LinePairKind::skew);
+    EXPECT_EQ(c.kinds[1], LinePairKind::parallel);
+    // T_r is a pure rotation: O₂ = O_p.
+    EXPECT_LT(c.frame2_T_platform.translation().norm(), 1e-15);
+  }
+}
+
+TEST(RobotChain, ElevationReadingScalesWithTheSettingsAndTr) {
+  const RobotChain lo = robot_chain(geometry(StjReading::elevation, 0.035, 0.054));
+  EXPECT_NEAR(lo.rows[0].a, 0.0152, kPrinted4);
+  EXPECT_NEAR(lo.rows[1].d, 0.0411, kPrinted4);
+  EXPECT_NEAR(lo.rows[1].a, 0.0252, kPrinted4);
+  const RobotChain hi = robot_chain(geometry(StjReading::elevation, 0.056, 0.093));
+  EXPECT_NEAR(hi.rows[0].a, 0.0292, kPrinted4);
+  EXPECT_NEAR(hi.rows[1].d, 0.0705, kPrinted4);
+  EXPECT_NEAR(hi.rows[1].a, 0.0403, kPrinted4);
+  Eigen::Matrix3d tr;
+  tr << 0.7193, -0.2848, -0.6336, 0, -0.9121, 0.4100, -0.6947, -0.2949, -0.6561;
+  ARCID_EXPECT_NEAR(robot_chain(geometry(StjReading::elevation)).frame2_T_platform.linear(), tr,
+                    kPrinted4);
+}
+
+TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
+  // Both forms compose a handful of rotations of O(1) entries and translations of O(0.5 m):
+  // rounding stays within a few ulp of 0.5 m (KINEMATICS.md measured 7e-16).
+  constexpr double kTolerance = 4e-15;
+  boost::random::mt19937_64 engine(20261213);
+  boost::random::uniform_real_distribution<double> dp(-40 * kDegree, 30 * kDegree);
+  boost::random::uniform_real_distribution<double> ie(-20 * kDegree, 20 * kDegree);
+  boost::random::uniform_real_distribution<double> d1(0.035, 0.056), d2(0.054, 0.093);
+  double worst = 0.0;
+  for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const RobotGeometry g = geometry(r, d1(engine), d2(engine));
+      const RobotChain chain = robot_chain(g);
+      const Eigen::Vector2d q(dp(engine), ie(engine));
+      const Eigen::Matrix4d diff =
+          base_T_platform(chain, q).matrix() - base_T_platform(g, q).matrix();
+      worst = std::max(worst, diff.cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst, kTolerance);
+}
+
+TEST(RobotChain, NeutralPoseAndSigns) {
+  const RobotGeometry g = seed_robot_geometry();
+  const Transform3 T = base_T_platform(g, Eigen::Vector2d::Zero());
+  ARCID_EXPECT_NEAR(T.linear(), Eigen::Matrix3d::Identity(), 1e-15);
+  ARCID_EXPECT_NEAR(T.translation(), Eigen::Vector3d(0, 0, 0.5 - 0.0729), 1e-16);
+  // Dorsiflexion lifts the toes; eversion (right foot) lifts the lateral (−y) border.
+  const Eigen::Vector3d toe(0.2, 0, 0), lateral(0, -0.1, 0), medial(0, 0.1, 0);
+  EXPECT_GT((base_T_platform(g, {0.2, 0}) * toe).z(), (T * toe).z());
+  const Transform3 ev = base_T_platform(g, {0, 0.2});
+  EXPECT_GT((ev * lateral).z() - (ev * medial).z(), 0.0);
+}
+
+TEST(RobotInverseKinematics, LegLengthsAtNeutralByHand) {
+  for (double d2 : {0.054, 0.0729, 0.093}) {
+    const RobotGeometry g = with_settings(seed_robot_geometry(), 0.0483, d2);
+    // A_i = (0.15, ∓0.06, 0.5 − D2), B_i = (0.10, ∓0.15, 0).
+    const double expected = std::sqrt(0.05 * 0.05 + 0.09 * 0.09 + (0.5 - d2) * (0.5 - d2));
+    ARCID_EXPECT_NEAR(leg_lengths(g, Eigen::Vector2d::Zero()), Eigen::Vector2d::Constant(expected),
+                      1e-15);
+  }
+}
+
+TEST(RobotForwardProblem, RoundTripOverTheWorkspace) {
+  // Newton converges quadratically to 1e-12 m; the angle error is that over σ_min(J_q)
+  // (≥ 1e-3 m away from the singular curve): ≤ 1e-9 rad.
+  constexpr double kAngleTolerance = 1e-8;
+  for (StjReading r : {StjReading::literal, StjReading::elevation}) {
+    const RobotGeometry g = geometry(r);
+    int unique = 0, multiple = 0;
+    for (int dp = -40; dp <= 30; dp += 5) {
+      for (int ie = -20; ie <= 20; ie += 5) {
+        const Eigen::Vector2d q(dp * kDegree, ie * kDegree);
+        const ConstrainedBounds cb = constrained_bounds(robot_state(g, q));
+        if (cb.sigma_min < 1e-3) continue;  // on the singular curve the angles are not unique
+        ForwardOptions options;
+        options.initial_guess = q + Eigen::Vector2d(0.5 * kDegree, -0.5 * kDegree);
+        const ForwardSolution s = solve_forward(g, leg_lengths(g, q), options);
+        ASSERT_TRUE(s.status == RobotStatus::ok || s.status == RobotStatus::multiple_solutions)
+            << to_string(s.status) << " at " << dp << ", " << ie;
+        ARCID_EXPECT_NEAR(s.q, q, kAngleTolerance);
+        EXPECT_LE(s.residual, options.length_tolerance);
+        (s.status == RobotStatus::ok ? unique : multiple) += 1;
+      }
+    }
+    // The map folds along the singular curve inside the workspace, so both cases occur.
+    EXPECT_GT(unique, 0);
+    EXPECT_GT(multiple, 0);
+  }
+}
+
+TEST(RobotForwardProblem, StatusesForBadInput) {
+  const RobotGeometry g = seed_robot_geometry();
+  EXPECT_EQ(solve_forward(g, Eigen::Vector2d(kNaN, 0.4)).status, RobotStatus::non_finite_input);
+  const ForwardSolution far = solve_forward(g, Eigen::Vector2d(0.1, 0.9));
+  EXPECT_EQ(far.status, RobotStatus::no_solution);
+  EXPECT_FALSE(far.q.allFinite());
+}
+
+}  // namespace
+}  // namespace arcid
