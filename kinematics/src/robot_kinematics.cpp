@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "arcid/kinematics/robot_jacobian.hpp"
@@ -21,40 +22,25 @@ Transform3 translation(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-RobotChain robot_chain(const RobotGeometry& g) {
-  RobotChain chain;
+DhChain robot_chain(const RobotGeometry& g) {
+  DhChain chain;
   const Axis3 uaj = uaj_axis(g);
   const DhFrame frame0{uaj.point, Eigen::Vector3d::UnitZ(), uaj.direction};  // x₀ = z_b (seed)
-  chain.base_T_0 = to_transform(frame0);
-  const DhStep row1 = dh_from_lines(frame0, stj_axis_neutral(g));
-  // z₂ ∥ z₁ makes the common normal of row 2 non-unique; the seed puts O₂ at O_p, i.e. the
-  // normal through O_p: start from frame 1 slid along z₁ to the foot of O_p, add the slide to d.
-  const Eigen::Vector3d origin_p = platform_origin_neutral(g);
-  const double slide = row1.next.z.dot(origin_p - row1.next.origin);
-  DhFrame slid = row1.next;
-  slid.origin += slide * slid.z;
-  DhStep row2 = dh_from_lines(slid, Axis3{origin_p, row1.next.z});
-  row2.parameters.d += slide;
-  chain.rows = {row1.parameters, row2.parameters};
-  chain.kinds = {row1.kind, row2.kind};
+  chain.base_T_first = to_transform(frame0);
+  const Axis3 stj = stj_axis_neutral(g);
+  const DhRowsFromAxes row1 = dh_rows_from_axes(frame0, std::span<const Axis3>(&stj, 1));
+  // z₂ ∥ z₁ makes the common normal of row 2 non-unique; the seed puts O₂ at O_p.
+  const DhParameters row2 = dh_row_to_point(row1.frames[1], platform_origin_neutral(g));
+  chain.links = {DhLink{row1.rows[0], JointType::revolute}, DhLink{row2, JointType::revolute}};
   // The platform frame is parallel to the base frame at neutral (seed), so T_r = (b_T_2)⁻¹·Trans.
-  const Transform3 base_T_2 =
-      chain.base_T_0 * dh_standard(chain.rows[0]) * dh_standard(chain.rows[1]);
-  chain.frame2_T_platform = base_T_2.inverse() * translation(origin_p);
+  chain.last_T_tool = forward_kinematics(chain, Eigen::Vector2d::Zero()).inverse() *
+                      translation(platform_origin_neutral(g));
   return chain;
 }
 
 Transform3 base_T_platform(const RobotGeometry& g, const Eigen::Vector2d& q) {
   return rotation_about_line(uaj_axis(g), q(0)) * rotation_about_line(stj_axis_neutral(g), q(1)) *
          translation(platform_origin_neutral(g));
-}
-
-Transform3 base_T_platform(const RobotChain& chain, const Eigen::Vector2d& q) {
-  DhParameters row1 = chain.rows[0];
-  DhParameters row2 = chain.rows[1];
-  row1.theta += q(0);
-  row2.theta += q(1);
-  return chain.base_T_0 * dh_standard(row1) * dh_standard(row2) * chain.frame2_T_platform;
 }
 
 Eigen::Vector2d leg_lengths(const RobotGeometry& g, const Eigen::Vector2d& q) {

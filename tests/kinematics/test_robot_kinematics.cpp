@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/kinematics/dh_chain.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
 #include "arcid/kinematics/robot_jacobian.hpp"
 #include "arcid/kinematics/robot_kinematics.hpp"
@@ -81,34 +82,32 @@ TEST(RobotChain, RowsFromTheAxisLinesMatchKinematicsTable) {
   };
   for (const DhTableRow& t : table) {
     SCOPED_TRACE(std::string(to_string(t.reading)));
-    const RobotChain c = robot_chain(geometry(t.reading));
-    EXPECT_NEAR(c.rows[0].theta / kDegree, t.theta1_deg, kPrintedDeg);
-    EXPECT_NEAR(c.rows[0].d, t.d1, kPrinted4);
-    EXPECT_NEAR(c.rows[0].a, t.a1, kPrinted4);
-    EXPECT_NEAR(c.rows[0].alpha / kDegree, t.alpha1_deg, kPrintedDeg);
-    EXPECT_NEAR(c.rows[1].theta / kDegree, t.theta2_deg, kPrintedDeg);
-    EXPECT_NEAR(c.rows[1].d, t.d2, kPrinted4);
-    EXPECT_NEAR(c.rows[1].a, t.a2, kPrinted4);
-    EXPECT_NEAR(c.rows[1].alpha, 0.0, 1e-15);  // z₂ ∥ z₁
-    EXPECT_EQ(c.kinds[0], LinePairKind::skew);
-    EXPECT_EQ(c.kinds[1], LinePairKind::parallel);
+    const DhChain c = robot_chain(geometry(t.reading));
+    EXPECT_NEAR(c.links[0].parameters.theta / kDegree, t.theta1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[0].parameters.d, t.d1, kPrinted4);
+    EXPECT_NEAR(c.links[0].parameters.a, t.a1, kPrinted4);
+    EXPECT_NEAR(c.links[0].parameters.alpha / kDegree, t.alpha1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[1].parameters.theta / kDegree, t.theta2_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[1].parameters.d, t.d2, kPrinted4);
+    EXPECT_NEAR(c.links[1].parameters.a, t.a2, kPrinted4);
+    EXPECT_NEAR(c.links[1].parameters.alpha, 0.0, 1e-15);  // z₂ ∥ z₁
     // T_r is a pure rotation: O₂ = O_p.
-    EXPECT_LT(c.frame2_T_platform.translation().norm(), 1e-15);
+    EXPECT_LT(c.last_T_tool.translation().norm(), 1e-15);
   }
 }
 
 TEST(RobotChain, ElevationReadingScalesWithTheSettingsAndTr) {
-  const RobotChain lo = robot_chain(geometry(StjReading::elevation, 0.035, 0.054));
-  EXPECT_NEAR(lo.rows[0].a, 0.0152, kPrinted4);
-  EXPECT_NEAR(lo.rows[1].d, 0.0411, kPrinted4);
-  EXPECT_NEAR(lo.rows[1].a, 0.0252, kPrinted4);
-  const RobotChain hi = robot_chain(geometry(StjReading::elevation, 0.056, 0.093));
-  EXPECT_NEAR(hi.rows[0].a, 0.0292, kPrinted4);
-  EXPECT_NEAR(hi.rows[1].d, 0.0705, kPrinted4);
-  EXPECT_NEAR(hi.rows[1].a, 0.0403, kPrinted4);
+  const DhChain lo = robot_chain(geometry(StjReading::elevation, 0.035, 0.054));
+  EXPECT_NEAR(lo.links[0].parameters.a, 0.0152, kPrinted4);
+  EXPECT_NEAR(lo.links[1].parameters.d, 0.0411, kPrinted4);
+  EXPECT_NEAR(lo.links[1].parameters.a, 0.0252, kPrinted4);
+  const DhChain hi = robot_chain(geometry(StjReading::elevation, 0.056, 0.093));
+  EXPECT_NEAR(hi.links[0].parameters.a, 0.0292, kPrinted4);
+  EXPECT_NEAR(hi.links[1].parameters.d, 0.0705, kPrinted4);
+  EXPECT_NEAR(hi.links[1].parameters.a, 0.0403, kPrinted4);
   Eigen::Matrix3d tr;
   tr << 0.7193, -0.2848, -0.6336, 0, -0.9121, 0.4100, -0.6947, -0.2949, -0.6561;
-  ARCID_EXPECT_NEAR(robot_chain(geometry(StjReading::elevation)).frame2_T_platform.linear(), tr,
+  ARCID_EXPECT_NEAR(robot_chain(geometry(StjReading::elevation)).last_T_tool.linear(), tr,
                     kPrinted4);
 }
 
@@ -124,10 +123,10 @@ TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     for (int trial = 0; trial < 200; ++trial) {
       const RobotGeometry g = geometry(r, d1(engine), d2(engine));
-      const RobotChain chain = robot_chain(g);
+      const DhChain chain = robot_chain(g);
       const Eigen::Vector2d q(dp(engine), ie(engine));
       const Eigen::Matrix4d diff =
-          base_T_platform(chain, q).matrix() - base_T_platform(g, q).matrix();
+          forward_kinematics(chain, q).matrix() - base_T_platform(g, q).matrix();
       worst = std::max(worst, diff.cwiseAbs().maxCoeff());
     }
   }

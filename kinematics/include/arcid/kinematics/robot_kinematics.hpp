@@ -13,7 +13,7 @@
 #include <array>
 #include <string_view>
 
-#include "arcid/core/lines.hpp"
+#include "arcid/kinematics/dh_chain.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
 #include "arcid/kinematics/transform.hpp"
 
@@ -25,24 +25,18 @@ struct RobotWorkspace {
   Interval theta_ie_deg{-20.0, 20.0};
 };
 
-// The passive chain as D-H rows, derived from the axis lines with dh_from_lines.
-// Frame 0: origin on the UAJ at (0, 0, strut_height), z₀ along the UAJ, x₀ = z_b (seed).
-// Row 1 (R1): frame 0 → frame 1 (z₁ along the STJ, x₁ the UAJ-STJ common normal).
-// Row 2 (C1): frame 1 → frame 2, with z₂ ∥ z₁ (α₂ = 0) and O₂ = O_p (seed): of the parallel
-// common normals, the one through O_p. d₂ is the locked slide of C1.
-// The rows' θ are the neutral offsets θ₁°, θ₂°; the joint angles add θ_dp, θ_ie.
-struct RobotChain {
-  Transform3 base_T_0 = Transform3::Identity();           // T_b
-  std::array<DhParameters, 2> rows{};                     // neutral rows (θ = θ°)
-  std::array<LinePairKind, 2> kinds{};                    // skew/parallel/... of each axis pair
-  Transform3 frame2_T_platform = Transform3::Identity();  // T_r (a rotation)
-};
+// The passive chain as a standard D-H chain (dh_chain.hpp), derived from the axis lines:
+//   base_T_first = T_b: frame 0 on the UAJ at (0, 0, strut_height), z₀ along the UAJ, x₀ = z_b;
+//   link 1 (R1, revolute, q = θ_dp): frame 0 → frame 1 by dh_from_lines to the STJ (z₁ along
+//     the STJ, x₁ the UAJ-STJ common normal);
+//   link 2 (C1, revolute, q = θ_ie): frame 1 → frame 2 with z₂ ∥ z₁ (α₂ = 0) and O₂ = O_p (seed),
+//     by dh_row_to_point; its d₂ is the locked slide of C1;
+//   last_T_tool = T_r, the platform frame in frame 2 (a rotation: O₂ = O_p).
+// The rows' θ are the neutral offsets θ₁°, θ₂°. forward_kinematics(chain, q) is the D-H form.
+DhChain robot_chain(const RobotGeometry& g);
 
-RobotChain robot_chain(const RobotGeometry& g);
-
-// Platform pose in the base frame, q = (θ_dp, θ_ie) in radians.
-Transform3 base_T_platform(const RobotGeometry& g, const Eigen::Vector2d& q);   // lines form
-Transform3 base_T_platform(const RobotChain& chain, const Eigen::Vector2d& q);  // D-H form
+// Platform pose in the base frame by the lines form, q = (θ_dp, θ_ie) in radians.
+Transform3 base_T_platform(const RobotGeometry& g, const Eigen::Vector2d& q);
 
 // Inverse kinematics (eq. 2): the two leg lengths, m.
 Eigen::Vector2d leg_lengths(const RobotGeometry& g, const Eigen::Vector2d& q);
