@@ -1,5 +1,6 @@
 include(ArcidTesting)
 find_package(Boost 1.74 REQUIRED COMPONENTS random)
+find_package(Threads REQUIRED)
 
 add_library(arcid_test_support STATIC support/arcs.cpp)
 target_include_directories(arcid_test_support PUBLIC support)
@@ -15,6 +16,9 @@ arcid_add_test(test_fitters_circle2
 arcid_add_test(test_kinematics
   SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp
   LIBS arcid::kinematics)
+arcid_add_test(test_generators
+  SOURCES generators/test_engine_and_arcs.cpp generators/test_noise.cpp generators/test_ankle_protocol.cpp
+  LIBS arcid::generators Threads::Threads)
 
 arcid_add_test(test_kinematics_robot
   SOURCES kinematics/test_robot_kinematics.cpp
