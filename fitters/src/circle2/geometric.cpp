@@ -1,0 +1,46 @@
+#include "geometric.hpp"
+
+#include <cmath>
+
+#include "run_fit.hpp"
+
+namespace arcid::detail {
+
+GeometricPass geometric_pass(Points2 points, const Normalization2& normalization,
+                             const Eigen::Vector3d& abR) {
+  const double inv_scale = 1.0 / normalization.scale;
+  const double a = abR[0], b = abR[1], R = abR[2];
+  double su = 0, sv = 0, suu = 0, suv = 0, svv = 0, sg = 0, sug = 0, svg = 0, sgg = 0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const double du = (points(0, i) - normalization.centroid.x()) * inv_scale - a;
+    const double dv = (points(1, i) - normalization.centroid.y()) * inv_scale - b;
+    const double r = std::sqrt(du * du + dv * dv);  // no overflow: |du|, |dv| ≲ 1e12
+    const double g = r - R;
+    const double u = r > 0.0 ? du / r : 0.0;
+    const double v = r > 0.0 ? dv / r : 0.0;
+    su += u;
+    sv += v;
+    suu += u * u;
+    suv += u * v;
+    svv += v * v;
+    sg += g;
+    sug += u * g;
+    svg += v * g;
+    sgg += g * g;
+  }
+  const double inv_n = 1.0 / static_cast<double>(points.cols());
+  GeometricPass pass;
+  pass.cost = sgg;
+  pass.jtj << suu, suv, su,  //
+      suv, svv, sv,          //
+      su, sv, points.cols();
+  pass.jtj *= inv_n;
+  pass.jtg = -inv_n * Eigen::Vector3d(sug, svg, sg);
+  return pass;
+}
+
+bool runaway_circle(const Eigen::Vector3d& abR) {
+  return !plausible_normalized_circle(Circle2{abR.head<2>(), abR[2]});
+}
+
+}  // namespace arcid::detail

@@ -1,0 +1,55 @@
+#include "arcid/fitters/circle2/riemann.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "run_fit.hpp"
+
+namespace arcid {
+
+Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options) {
+  return detail::run_circle2_fit(points, 3, [&](Points2 p, const Normalization2& norm) {
+    Circle2Fit fit;
+    if (!(options.mean_square_radius > 0.0) || !std::isfinite(options.mean_square_radius)) {
+      fit.summary = fit_failure(FitStatus::numerical_failure, "mean_square_radius must be > 0");
+      return fit;
+    }
+    // Normalized points have ⟨z⟩ = 1; shrink them to the requested ⟨z⟩.
+    const double k = std::sqrt(options.mean_square_radius);
+    const double inv_scale = k / norm.scale;
+    const Eigen::Index n = p.cols();
+    Eigen::Matrix3Xd sphere(3, n);
+    Eigen::VectorXd w(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double u = (p(0, i) - norm.centroid.x()) * inv_scale;
+      const double v = (p(1, i) - norm.centroid.y()) * inv_scale;
+      const double z = u * u + v * v;
+      sphere.col(i) = Eigen::Vector3d(u, v, z) / (1.0 + z);
+      w[i] = options.weighted ? (1.0 + z) * (1.0 + z) : 1.0;
+    }
+    // Two passes (centroid, then scatter about it) rather than raw second moments: the sphere
+    // points sit ~½ from the origin, and the plane's normal is set by their small spread.
+    const double wsum = w.sum();
+    const Eigen::Vector3d mean = sphere * w / wsum;
+    const Eigen::Matrix3Xd centred = sphere.colwise() - mean;
+    const Eigen::Matrix3d scatter = centred * w.asDiagonal() * centred.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+    if (eig.info() != Eigen::Success) {
+      fit.summary = fit_failure(FitStatus::numerical_failure, "eigensolver failed");
+      return fit;
+    }
+    // Sorted ascending: column 0 is the plane normal (METHODS.md §2.5: never an unsorted solver).
+    const Eigen::Vector3d normal = eig.eigenvectors().col(0);
+    const double c = -normal.dot(mean);
+    const Eigen::Vector4d coeffs(normal[2] + c, normal[0], normal[1], c);
+    const Circle2 scaled = detail::circle_from_algebraic(coeffs);
+    fit.circle = {scaled.center / k, scaled.radius / k};
+    // Weighted mean squared distance of the sphere points from the plane.
+    fit.summary =
+        fit_success("closed form (sphere plane)", 0, std::max(0.0, eig.eigenvalues()[0]) / wsum);
+    return fit;
+  });
+}
+
+}  // namespace arcid

@@ -1,0 +1,103 @@
+#include "arcid/fitters/circle2/trust_region.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometric.hpp"
+#include "run_fit.hpp"
+#include "start.hpp"
+
+namespace arcid {
+namespace {
+
+// All n residuals r_i − R in one block over θ = (a, b, R), on normalized points.
+class GeometricResiduals final : public ceres::CostFunction {
+ public:
+  explicit GeometricResiduals(const Eigen::Matrix2Xd& points) : points_(points) {
+    set_num_residuals(static_cast<int>(points.cols()));
+    mutable_parameter_block_sizes()->push_back(3);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double a = parameters[0][0], b = parameters[0][1], R = parameters[0][2];
+    double* J = jacobians != nullptr ? jacobians[0] : nullptr;  // row-major n×3
+    for (Eigen::Index i = 0; i < points_.cols(); ++i) {
+      const double du = points_(0, i) - a, dv = points_(1, i) - b;
+      const double r = std::sqrt(du * du + dv * dv);
+      residuals[i] = r - R;
+      if (J != nullptr) {
+        // A point at the centre has no direction: the subgradient 0 (as in geometric_pass).
+        J[3 * i + 0] = r > 0.0 ? -du / r : 0.0;
+        J[3 * i + 1] = r > 0.0 ? -dv / r : 0.0;
+        J[3 * i + 2] = -1.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Eigen::Matrix2Xd& points_;
+};
+
+}  // namespace
+
+Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& options) {
+  return detail::run_circle2_fit(points, 3, [&](Points2 p, const Normalization2& norm) {
+    Circle2Fit fit = detail::start_circle(p, norm, options.start);
+    if (!fit.summary.output_written) return fit;
+    const Eigen::Matrix2Xd q = norm.apply(p);
+    double theta[3] = {fit.circle.center.x(), fit.circle.center.y(), fit.circle.radius};
+
+    ceres::Problem::Options problem_options;
+    problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    problem.AddResidualBlock(new GeometricResiduals(q), nullptr, theta);
+    problem.SetParameterLowerBound(theta, 2, 0.0);  // R ≤ 0 is never a circle
+
+    ceres::Solver::Options solver;
+    solver.trust_region_strategy_type = options.strategy == TrustRegionOptions::Strategy::dogleg
+                                            ? ceres::DOGLEG
+                                            : ceres::LEVENBERG_MARQUARDT;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = options.max_iterations;
+    // Ceres tests max_j |g_j| with g = Jᵀr of ½Σr², i.e. n times our per-point gradient.
+    const double n = static_cast<double>(q.cols());
+    solver.gradient_tolerance = options.gradient_tolerance * std::max(1.0, theta[2]) * n;
+    solver.function_tolerance = 0.0;
+    solver.parameter_tolerance = 0.0;
+    solver.logging_type = ceres::SILENT;
+    solver.minimizer_progress_to_stdout = false;
+    solver.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+
+    const int iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+    const Eigen::Vector3d abR(theta[0], theta[1], theta[2]);
+    if (!abR.allFinite() || summary.termination_type == ceres::FAILURE ||
+        summary.termination_type == ceres::USER_FAILURE) {
+      fit.summary = fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations);
+      return fit;
+    }
+    if (detail::runaway_circle(abR)) {
+      fit.summary = fit_failure(FitStatus::degenerate_input,
+                                "geometric fit runs away to a line: no finite circle", iterations);
+      return fit;
+    }
+    fit.circle = {abR.head<2>(), abR[2]};
+    const double cost = 2.0 * summary.final_cost;  // Ceres' cost is ½Σr²
+    if (summary.termination_type == ceres::NO_CONVERGENCE) {
+      fit.summary =
+          fit_success("Ceres: iteration cap reached", iterations, cost, FitStatus::max_iterations);
+    } else {
+      // CONVERGENCE with function and parameter tolerances off: the gradient test, or a trust
+      // region shrunk below Ceres' minimum radius (no step decreases F in floating point).
+      fit.summary = fit_success("converged (Ceres trust region)", iterations, cost);
+    }
+    return fit;
+  });
+}
+
+}  // namespace arcid
