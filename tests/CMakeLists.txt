@@ -14,7 +14,7 @@ arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp
   LIBS arcid::fitters)
 arcid_add_test(test_kinematics
-  SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp
+  SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp kinematics/test_ankle_workspace.cpp
   LIBS arcid::kinematics)
 arcid_add_test(test_generators
   SOURCES generators/test_engine_and_arcs.cpp generators/test_noise.cpp generators/test_ankle_protocol.cpp

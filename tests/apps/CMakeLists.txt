@@ -33,3 +33,10 @@ arcid_cli_test(fit2d_unknown_method ARGS fit2d --method nope --input ${FIXTURES}
 arcid_cli_test(bad_usage ARGS fit2d EXIT 2 STDERR "method")
 arcid_cli_test(demo_data ARGS fit2d --method hyper --input ${DATA}/arc60_sigma006.csv
   EXIT 0 STDOUT "status +ok")
+arcid_cli_test(ankle_workspace_json ARGS ankle workspace --json EXIT 0
+  STDOUT "\"table1\": {[^}]*\"x\": \\[[^]]*-32\\.5[^}]*}.*\"table2\": {[^}]*\"roll\".*\"table3\": {.*\"axis_angles\": {[^}]*\"knee_uaj\": 38\\.22[^}]*\"uaj_stj\": 60\\.21.*\"seed\": {.*\"table3\": {[^}]*-67\\.6")
+arcid_cli_test(ankle_workspace_text ARGS ankle workspace EXIT 0
+  STDOUT "roll +-20\\.711 \\(-20\\.710\\).*Table 3 is NOT")
+arcid_cli_test(ankle_needs_subcommand ARGS ankle EXIT 2 STDERR "subcommand")
+arcid_cli_test(ankle_bad_uncertainty ARGS ankle workspace --uncertainty-sd -1 EXIT 2
+  STDERR "uncertainty-sd")
