@@ -21,7 +21,7 @@ arcid_add_test(test_generators
   LIBS arcid::generators Threads::Threads)
 
 arcid_add_test(test_kinematics_robot
-  SOURCES kinematics/test_robot_kinematics.cpp
+  SOURCES kinematics/test_robot_kinematics.cpp kinematics/test_robot_jacobian.cpp
   LIBS arcid::kinematics Boost::random)
 
 add_subdirectory(apps)
