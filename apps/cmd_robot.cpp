@@ -78,20 +78,23 @@ std::string reading_description(StjReading r) {
 
 // Every named assumption in force, as sentences (KINEMATICS.md §2.1 [A]).
 std::vector<std::string> assumptions(const RobotGeometry& g) {
-  std::ostringstream stj, heel;
+  std::ostringstream stj, heel, points, origin;
   const Eigen::Vector3d u = stj_direction(g.stj_reading, g.stj_angle_xz_deg, g.stj_angle_xy_deg);
-  stj << std::setprecision(4) << "STJ reading " << reading_description(g.stj_reading)
-      << ": u_s = (" << u.x() << ", " << u.y() << ", " << u.z() << ")";
+  stj << std::setprecision(4) << "STJ reading " << reading_description(g.stj_reading) << ": u_s = ("
+      << u.x() << ", " << u.y() << ", " << u.z() << ")";
+  points << "A_i at height " << g.platform_point_height << " m above the platform plane";
+  origin << "O_p directly under the ankle, x offset " << g.platform_origin_x << " m";
   heel << "STJ through the heel point (-D1, " << g.heel_point_y << ", sole + "
        << g.heel_point_height << ") m";
   return {
       stj.str(),
       "base frame at the centre of the base plate: x forward, y left (medial), z up",
-      "A_i on the platform plane, height " + std::to_string(g.platform_point_height) + " m",
+      points.str(),
       g.dorsiflexion_positive ? "z0 = -y_b: +theta_dp is dorsiflexion"
                               : "z0 = +y_b: +theta_dp is plantarflexion",
-      g.eversion_positive ? "z1 = -u_s: +theta_ie is eversion" : "z1 = +u_s: +theta_ie is inversion",
-      "O_p directly under the ankle (x offset " + std::to_string(g.platform_origin_x) + " m)",
+      g.eversion_positive ? "z1 = -u_s: +theta_ie is eversion"
+                          : "z1 = +u_s: +theta_ie is inversion",
+      origin.str(),
       heel.str(),
       "C1's slide locked at the patient setting (Grübler mobility 2)",
   };
@@ -131,8 +134,8 @@ std::vector<std::string> design_notes(const DesignCheck& c, const DesignRequirem
   if (seed_requirements) {
     const bool force_ok = agrees(c.seed_min_actuator_force, seed.min_actuator_force, 0.5);
     const bool speed_ok = agrees(c.seed_min_actuator_speed, seed.min_actuator_speed, 0.05);
-    s << "Seed mode (max over the workspace of sqrt(lambda_max(C)) = " << c.a_omega_max
-      << " m) " << (force_ok && speed_ok ? "reproduces" : "does not reproduce")
+    s << "Seed mode (max over the workspace of sqrt(lambda_max(C)) = " << c.a_omega_max << " m) "
+      << (force_ok && speed_ok ? "reproduces" : "does not reproduce")
       << " the seed's 675 N and 2.1 m/s to their printed digits";
     if (!force_ok) s << " (the force rounds to " << std::lround(c.seed_min_actuator_force) << " N)";
     s << ". These are best-case bounds: M has rank 2, so only the largest eigenvalue gives a "
@@ -242,8 +245,8 @@ void print_design(std::ostream& os, const DesignCheck& c, const RobotGeometry& g
   os << "seed mode (max sqrt(lambda_max(C)) = " << c.a_omega_max << " m)\n";
   os << std::setw(40) << "  min actuator force (N)" << std::setw(22) << c.seed_min_actuator_force
      << seed.min_actuator_force << '\n';
-  os << std::setw(40) << "  min actuator speed (m/s)" << std::setw(22)
-     << c.seed_min_actuator_speed << seed.min_actuator_speed << '\n';
+  os << std::setw(40) << "  min actuator speed (m/s)" << std::setw(22) << c.seed_min_actuator_speed
+     << seed.min_actuator_speed << '\n';
   os << "constrained mode (J_q = J^-1 S)\n";
   os << std::setw(40) << "  min actuator force (N)" << std::setw(22)
      << c.constrained_min_actuator_force << seed.min_actuator_force << '\n';
@@ -253,8 +256,8 @@ void print_design(std::ostream& os, const DesignCheck& c, const RobotGeometry& g
   os << std::setw(40) << "  singular inside workspace"
      << (c.singular_inside_workspace ? "yes" : "no") << '\n';
   for (const SettingSingularity& s : c.settings) {
-    os << "    D1 = " << s.d1 << " m, D2 = " << s.d2 << " m: "
-       << (s.sign_change ? "det J_q changes sign" : "det J_q keeps its sign")
+    os << "    D1 = " << s.d1 << " m, D2 = " << s.d2
+       << " m: " << (s.sign_change ? "det J_q changes sign" : "det J_q keeps its sign")
        << ", min sigma " << s.min_sigma << " m";
     if (!s.crossing_theta_dp_deg.empty()) {
       os << ", det = 0 at theta_dp =";
@@ -407,13 +410,14 @@ void add_robot_command(CLI::App& app, int& exit_code) {
     bool ankle_model = false;
     std::string units = "mm";
     bool no_clamp = false;
+    bool keep_foot_direction = false;
   };
   static TuneArgs tune_args;
   auto* tune = robot->add_subcommand(
       "tune", "D1, D2 settings that align the robot's axes with a patient's identified axes");
   add_shared_options(tune, tune_args.shared);
-  auto* axes_opt = tune->add_option("--axes", tune_args.axes,
-                                    "JSON with \"axes\": {\"uaj\", \"stj\"} (arcid identify --json)");
+  auto* axes_opt = tune->add_option(
+      "--axes", tune_args.axes, "JSON with \"axes\": {\"uaj\", \"stj\"} (arcid identify --json)");
   auto* model_opt = tune->add_flag("--ankle-model", tune_args.ankle_model,
                                    "Use the default (Dul & Johnson) ankle model's axes instead");
   axes_opt->excludes(model_opt);
@@ -421,6 +425,8 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                    "Length unit of the axes file when it has no \"units\" (mm or m)")
       ->capture_default_str()
       ->check(CLI::IsMember({"mm", "m"}));
+  tune->add_flag("--keep-foot-direction", tune_args.keep_foot_direction,
+                 "Do not turn the foot to make its malleolar line parallel to R1");
   tune->add_flag("--no-clamp", tune_args.no_clamp, "Keep settings outside the adjustable ranges");
   tune->callback([&exit_code] {
     if (tune_args.axes.empty() && !tune_args.ankle_model) {
@@ -432,23 +438,25 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                                     : read_patient_axes(tune_args.axes, tune_args.units);
     TuningOptions o;
     o.clamp_to_ranges = !tune_args.no_clamp;
+    o.rotate_foot_to_uaj = !tune_args.keep_foot_direction;
     o.design = design_options_from(tune_args.shared);
     const RobotTuning t = tune_robot(g, patient, o);
     const bool written = t.output_written();
     if (tune_args.shared.json) {
-      json out = {{"status", to_string(t.status)},
-                  {"message", t.message},
-                  {"input", tune_args.ankle_model ? "ankle model (Dul & Johnson)" : tune_args.axes},
-                  {"frame", "sole frame: origin on the sole, x forward, y left, z up (m)"},
-                  {"patient_axes_sole", {{"uaj", axis_json(patient.uaj)},
-                                         {"stj", axis_json(patient.stj)}}},
-                  {"d1_m", t.d1},
-                  {"d2_m", t.d2},
-                  {"d1_exact_m", t.d1_exact},
-                  {"d2_exact_m", t.d2_exact},
-                  {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
-                  {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
+      json out = {
+          {"status", to_string(t.status)},
+          {"message", t.message},
+          {"input", tune_args.ankle_model ? "ankle model (Dul & Johnson)" : tune_args.axes},
+          {"frame", "sole frame: origin on the sole, x forward, y left, z up (m)"},
+          {"patient_axes_sole", {{"uaj", axis_json(patient.uaj)}, {"stj", axis_json(patient.stj)}}},
+          {"d1_m", t.d1},
+          {"d2_m", t.d2},
+          {"d1_exact_m", t.d1_exact},
+          {"d2_exact_m", t.d2_exact},
+          {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
+          {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
       if (written) {
+        out["foot_rotation_deg"] = t.foot_rotation / kDegree;
         out["foot_offset_m"] = to_json_array(t.foot_offset);
         out["misalignment"] = {{"uaj", misalignment_json(t.uaj)},
                                {"stj", misalignment_json(t.stj)}};
@@ -463,11 +471,12 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                   << g.d1_range.lo << ", " << g.d1_range.hi << "])\n"
                   << "D2          " << t.d2 << " m (exact " << t.d2_exact << ", range ["
                   << g.d2_range.lo << ", " << g.d2_range.hi << "])\n"
-                  << "foot offset " << t.foot_offset.x() << " m along x_p\n"
-                  << "UAJ         " << t.uaj.angle / kDegree << " deg, distance "
-                  << t.uaj.distance << " m (max " << t.uaj.max_distance << " m)\n"
-                  << "STJ         " << t.stj.angle / kDegree << " deg, distance "
-                  << t.stj.distance << " m (max " << t.stj.max_distance << " m)\n\n"
+                  << "foot        turned " << t.foot_rotation / kDegree
+                  << " deg about the vertical, slid " << t.foot_offset.x() << " m along x_p\n"
+                  << "UAJ         " << t.uaj.angle / kDegree << " deg, distance " << t.uaj.distance
+                  << " m (max " << t.uaj.max_distance << " m)\n"
+                  << "STJ         " << t.stj.angle / kDegree << " deg, distance " << t.stj.distance
+                  << " m (max " << t.stj.max_distance << " m)\n\n"
                   << "design check at this setting:\n";
         print_design(std::cout, t.design, with_settings(g, t.d1, t.d2), o.design);
       }
@@ -500,12 +509,11 @@ void add_robot_command(CLI::App& app, int& exit_code) {
   traj->add_option("--uaj-torque", e.ankle_torques(0), "Ankle torque about the UAJ, N·m");
   traj->add_option("--stj-torque", e.ankle_torques(1), "Ankle torque about the STJ, N·m");
   traj->callback([&exit_code] {
-    const RobotGeometry g = with_settings(geometry_from(traj_args.shared), traj_args.d1,
-                                          traj_args.d2);
-    const RobotTrajectory t =
-        robot_trajectory(g, traj_args.exercise, RobotWorkspace{},
-                         DesignRequirements{traj_args.shared.torque,
-                                            traj_args.shared.angular_velocity});
+    const RobotGeometry g =
+        with_settings(geometry_from(traj_args.shared), traj_args.d1, traj_args.d2);
+    const RobotTrajectory t = robot_trajectory(
+        g, traj_args.exercise, RobotWorkspace{},
+        DesignRequirements{traj_args.shared.torque, traj_args.shared.angular_velocity});
     if (t.ok()) {
       if (traj_args.out.empty()) {
         write_trajectory_csv(std::cout, t);
@@ -525,10 +533,10 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                     .dump(2)
              << '\n';
     } else {
-      report << std::setprecision(4) << "trajectory: " << to_string(t.status) << " ("
-             << t.message << "), " << t.samples.size() << " samples, peak |omega| "
-             << t.peak_angular_velocity << " rad/s, peak |Ldot| " << t.peak_leg_speed
-             << " m/s, peak |tau| " << t.peak_actuator_force << " N\n";
+      report << std::setprecision(4) << "trajectory: " << to_string(t.status) << " (" << t.message
+             << "), " << t.samples.size() << " samples, peak |omega| " << t.peak_angular_velocity
+             << " rad/s, peak |Ldot| " << t.peak_leg_speed << " m/s, peak |tau| "
+             << t.peak_actuator_force << " N\n";
     }
     exit_code = t.ok() ? 0 : 1;
   });

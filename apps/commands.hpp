@@ -11,5 +11,6 @@ namespace arcid::cli {
 void add_list_command(CLI::App& app, int& exit_code);
 void add_fit2d_command(CLI::App& app, int& exit_code);
 void add_ankle_command(CLI::App& app, int& exit_code);
+void add_robot_command(CLI::App& app, int& exit_code);
 
 }  // namespace arcid::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   arcid::cli::add_list_command(app, exit_code);
   arcid::cli::add_fit2d_command(app, exit_code);
   arcid::cli::add_ankle_command(app, exit_code);
+  arcid::cli::add_robot_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

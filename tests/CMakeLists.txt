@@ -22,6 +22,8 @@ arcid_add_test(test_generators
 
 arcid_add_test(test_kinematics_robot
   SOURCES kinematics/test_robot_kinematics.cpp kinematics/test_robot_jacobian.cpp
+          kinematics/test_robot_design.cpp kinematics/test_robot_tuning.cpp
+          kinematics/test_robot_trajectory.cpp
   LIBS arcid::kinematics Boost::random)
 
 add_subdirectory(apps)

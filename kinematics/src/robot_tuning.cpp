@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "arcid/core/lines.hpp"
+#include "arcid/kinematics/transform.hpp"
 
 namespace arcid {
 
@@ -82,16 +83,32 @@ RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient, const
     t.message = "patient axis not finite or with a zero direction";
     return t;
   }
-  const Axis3 uaj = normalized(patient.uaj);
-  const Axis3 stj = normalized(patient.stj);
+  Axis3 uaj = normalized(patient.uaj);
+  Axis3 stj = normalized(patient.stj);
   if (std::abs(uaj.direction.y()) < kCrossingTolerance ||
-      std::abs(stj.direction.z()) < kCrossingTolerance) {
+      uaj.direction.head<2>().norm() < kCrossingTolerance) {
     t.status = TuningStatus::degenerate_axes;
-    t.message = "UAJ parallel to the midsagittal plane or STJ parallel to the sole";
+    t.message = "UAJ vertical or parallel to the midsagittal plane";
     return t;
   }
   // The malleolar midpoint: the UAJ on the midsagittal plane y = 0.
   const Eigen::Vector3d malleolar = uaj.point - uaj.direction * (uaj.point.y() / uaj.direction.y());
+  t.foot_rotation = 0.0;
+  if (o.rotate_foot_to_uaj) {
+    // Turn about the vertical through the malleolar point until the UAJ's horizontal projection
+    // lies along ±y (the nearer of the two: axis signs are arbitrary).
+    t.foot_rotation = std::remainder(
+        std::numbers::pi / 2 - std::atan2(uaj.direction.y(), uaj.direction.x()), std::numbers::pi);
+    const Transform3 turn =
+        rotation_about_line(Axis3{malleolar, Eigen::Vector3d::UnitZ()}, t.foot_rotation);
+    uaj = Axis3{turn * uaj.point, turn.linear() * uaj.direction};
+    stj = Axis3{turn * stj.point, turn.linear() * stj.direction};
+  }
+  if (std::abs(stj.direction.z()) < kCrossingTolerance) {
+    t.status = TuningStatus::degenerate_axes;
+    t.message = "STJ parallel to the sole";
+    return t;
+  }
   // The heel point: the STJ on the plane z = heel_point_height.
   const Eigen::Vector3d heel =
       stj.point - stj.direction * ((stj.point.z() - g.heel_point_height) / stj.direction.z());

@@ -40,3 +40,23 @@ arcid_cli_test(ankle_workspace_text ARGS ankle workspace EXIT 0
 arcid_cli_test(ankle_needs_subcommand ARGS ankle EXIT 2 STDERR "subcommand")
 arcid_cli_test(ankle_bad_uncertainty ARGS ankle workspace --uncertainty-sd -1 EXIT 2
   STDERR "uncertainty-sd")
+
+# arcid robot: design check (seed-mode numbers), tuning of the example patient, trajectories.
+arcid_cli_test(robot_design_json ARGS robot design --json --step-deg 2 EXIT 0
+  STDOUT "\"leg_length_m\": \\[.*\"seed_mode\": {.*\"min_actuator_force_N\": 674\\.[5-9].*\"min_actuator_speed_mps\": 2\\.09.*\"constrained_mode\": {.*\"min_actuator_force_N\": null.*\"singular_inside_workspace\": true.*\"seed\": {")
+arcid_cli_test(robot_design_text ARGS robot design --reading S EXIT 0
+  STDOUT "reading S.*leg length.*675.*singular inside workspace +yes")
+arcid_cli_test(robot_design_bad_reading ARGS robot design --reading X EXIT 2 STDERR "unknown STJ reading")
+arcid_cli_test(robot_tune_example
+  ARGS robot tune --axes ${DATA}/robot_patient_axes.json --json --step-deg 2
+  EXIT 0 STDOUT "\"status\": \"ok\".*\"d1_m\": 0\\.04500000.*\"d2_m\": 0\\.07999999.*\"angle_deg\": 6\\.0000.*\"angle_deg\": 5\\.0000.*\"design\": {")
+arcid_cli_test(robot_tune_ankle_model ARGS robot tune --ankle-model --step-deg 2
+  EXIT 1 STDOUT "status +clamped")
+arcid_cli_test(robot_tune_missing_file ARGS robot tune --axes /nonexistent.json
+  EXIT 2 STDERR "cannot open")
+arcid_cli_test(robot_tune_no_axes ARGS robot tune --axes ${FIXTURES}/exact_circle.csv
+  EXIT 2 STDERR "not valid JSON")
+arcid_cli_test(robot_trajectory_csv ARGS robot trajectory --duration 0.5 EXIT 0
+  STDOUT "^t_s,theta_dp_deg,theta_ie_deg,omega_rad_s,L1_m,L2_m,Ldot1_mps,Ldot2_mps,tau1_N,tau2_N,det_jq_m2\n0,-5,0,")
+arcid_cli_test(robot_trajectory_too_fast ARGS robot trajectory --dp-frequency 3 --json EXIT 1
+  STDERR "\"status\": \"too_fast\"")

@@ -6,9 +6,11 @@
 // to the foot at standing with origin on the sole, z up (normal to the sole, toward the shank),
 // x forward along the foot's long axis, y to the left (medial for the right foot); the sole is
 // the plane z = 0. Lengths in metres here (the CLI converts the input's units).
-// Foot placement [A]: the sole lies on the platform, the foot's long axis along x_p, and the
-// foot is slid along x_p so that the patient's UAJ passes over O_p (platform frame = sole frame
-// translated by `foot_offset`).
+// Foot placement [A]: the sole lies on the platform; with `rotate_foot_to_uaj` (default) the foot
+// is first turned about the vertical through its malleolar point so that the UAJ's horizontal
+// projection is parallel to R1 (otherwise the foot's long axis stays along x_p); then it is slid
+// along x_p so that the patient's UAJ passes over O_p (platform = sole frame turned by
+// `foot_rotation` and translated by `foot_offset`).
 //
 // Settings by the seed's landmark definitions (§3.3), with the axes in place of the landmarks:
 //   D2 = height above the sole of the UAJ where it crosses the foot's midsagittal plane y = 0
@@ -44,12 +46,15 @@ PatientAxes patient_axes_from_ankle_model(const AnkleModel& model);
 enum class TuningStatus {
   ok,                // settings inside the adjustable ranges
   clamped,           // a setting fell outside its range and was clamped (the output is written)
-  degenerate_axes,   // UAJ parallel to the midsagittal plane or STJ parallel to the sole; no output
+  degenerate_axes,   // UAJ vertical or parallel to the midsagittal plane, or STJ parallel to
+                     // the sole; no output
   non_finite_input,  // NaN/Inf or zero direction; no output
 };
 std::string_view to_string(TuningStatus status);
 
 struct TuningOptions {
+  // [A] turn the foot on the platform so that its malleolar line is parallel to R1.
+  bool rotate_foot_to_uaj = true;
   bool clamp_to_ranges = true;  // false: report the exact settings even outside the ranges
   // Residual distances are evaluated over ± this length along the patient's axis around its
   // landmark point (≈ half a malleolar width / the subtalar region), m.
@@ -72,8 +77,10 @@ struct RobotTuning {
   double d2 = kNaN;
   double d1_exact = kNaN;  // before clamping, m
   double d2_exact = kNaN;
-  Eigen::Vector3d foot_offset{kNaN, kNaN, kNaN};  // platform coordinates = sole + offset, m
-  PatientAxes patient_in_platform;                // the patient's axes in the platform frame
+  double foot_rotation = kNaN;  // turn of the foot about the vertical (right hand about z), rad
+  // platform coordinates = Rz(foot_rotation)·(sole − malleolar) + malleolar + foot_offset, m
+  Eigen::Vector3d foot_offset{kNaN, kNaN, kNaN};
+  PatientAxes patient_in_platform;  // the patient's axes in the platform frame
   AxisMisalignment uaj;
   AxisMisalignment stj;
   DesignCheck design;  // the design check re-run at (d1, d2)

@@ -1,0 +1,102 @@
+// The design check over the workspace: reproduces the seed's seed-mode numbers, is deterministic,
+// and its singularity report is consistent with det J_q.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "arcid/kinematics/robot_design.hpp"
+#include "arcid/kinematics/robot_jacobian.hpp"
+
+namespace arcid {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
+  const DesignCheck c = run_design_check(seed_robot_geometry());
+  const SeedDesignValues seed;
+  EXPECT_EQ(c.poses, 71 * 41 * 9);
+  // KINEMATICS.md §3.3: max √λmax(C) = 0.2096 m (4 printed digits).
+  EXPECT_NEAR(c.a_omega_max, 0.2096, 5e-5);
+  // The seed prints 675 N and 2.1 m/s: agreement to half a unit of the last printed digit.
+  EXPECT_NEAR(c.seed_min_actuator_force, seed.min_actuator_force, 0.5);
+  EXPECT_NEAR(c.seed_min_actuator_speed, seed.min_actuator_speed, 0.05);
+  // The bounds are the definitions applied to a_ω.
+  EXPECT_DOUBLE_EQ(c.seed_min_actuator_speed, 10.0 * c.a_omega_max);
+  EXPECT_DOUBLE_EQ(c.seed_min_actuator_force, 200.0 / c.a_omega_max / std::numbers::sqrt2);
+  // The extreme lies on the boundary of the D box (KINEMATICS.md §3.4).
+  const RobotGeometry g = seed_robot_geometry();
+  EXPECT_TRUE(c.at_a_omega_max.d1 != g.d1_mean || c.at_a_omega_max.d2 != g.d2_mean);
+  EXPECT_LT(c.a_omega_max_lowest, c.a_omega_max);
+}
+
+TEST(RobotDesign, IsDeterministicAndTwoDegreesAgreeWithOne) {
+  const RobotGeometry g = seed_robot_geometry();
+  const DesignCheck a = run_design_check(g);
+  const DesignCheck b = run_design_check(g);
+  EXPECT_EQ(a.leg_length.lo, b.leg_length.lo);
+  EXPECT_EQ(a.leg_length.hi, b.leg_length.hi);
+  EXPECT_EQ(a.a_omega_max, b.a_omega_max);
+  EXPECT_EQ(a.speed_ratio_max, b.speed_ratio_max);
+  EXPECT_EQ(a.min_singular_value, b.min_singular_value);
+  DesignCheckOptions coarse;
+  coarse.step_deg = 2.0;
+  const DesignCheck c = run_design_check(g, coarse);
+  EXPECT_EQ(c.poses, 36 * 21 * 9);
+  // KINEMATICS.md §3.4: a 2° grid agrees with 1° to 1e-4 (the extremes sit on grid nodes of both).
+  EXPECT_NEAR(c.a_omega_max, a.a_omega_max, 1e-4);
+  EXPECT_NEAR(c.leg_length.lo, a.leg_length.lo, 1e-4);
+  EXPECT_NEAR(c.leg_length.hi, a.leg_length.hi, 1e-4);
+}
+
+TEST(RobotDesign, LegLengthExtremesAreThoseOfTheGrid) {
+  const RobotGeometry g = seed_robot_geometry();
+  const DesignCheck c = run_design_check(g);
+  const auto lengths_at = [&](const DesignPose& p) {
+    return leg_lengths(with_settings(g, p.d1, p.d2),
+                       Eigen::Vector2d(p.theta_dp_deg * kDegree, p.theta_ie_deg * kDegree));
+  };
+  EXPECT_EQ(lengths_at(c.at_shortest).minCoeff(), c.leg_length.lo);
+  EXPECT_EQ(lengths_at(c.at_longest).maxCoeff(), c.leg_length.hi);
+  // Short legs with the toes down, long ones with the toes up.
+  EXPECT_EQ(c.at_shortest.theta_dp_deg, -40.0);
+  EXPECT_EQ(c.at_longest.theta_dp_deg, 30.0);
+}
+
+TEST(RobotDesign, SingularCurveInsideTheWorkspace) {
+  for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
+    RobotGeometry g = seed_robot_geometry();
+    g.stj_reading = r;
+    const DesignCheck c = run_design_check(g);
+    EXPECT_TRUE(c.singular_inside_workspace) << to_string(r);
+    EXPECT_TRUE(std::isinf(c.constrained_min_actuator_force));
+    EXPECT_GT(c.grid_max_actuator_force, c.neutral_actuator_force);
+    ASSERT_EQ(c.settings.size(), 9u);
+    for (const SettingSingularity& s : c.settings) {
+      ASSERT_EQ(s.crossing_theta_dp_deg.size(), 1u);
+      // The reported crossing is a root of det J_q (bisected to ~1e-14°; det' ~ 1e-2 m²/rad).
+      const double dp = s.crossing_theta_dp_deg[0];
+      const RobotGeometry gs = with_settings(g, s.d1, s.d2);
+      EXPECT_LT(
+          std::abs(
+              robot_state(gs, Eigen::Vector2d(dp * kDegree, 0)).constrained_jacobian.determinant()),
+          1e-12);
+      EXPECT_GT(dp, 0.0);
+      EXPECT_LT(dp, 30.0);
+    }
+    // The closest approach on the grid is far below the neutral σ_min (~1e-2 m).
+    EXPECT_LT(c.min_singular_value, 1e-3);
+  }
+}
+
+TEST(RobotDesign, ConstrainedSpeedOfKinematicsNotes) {
+  // KINEMATICS.md §3.3, S reading: global max of ‖L̇‖/‖ω‖ = 0.253 m → 2.53 m/s for 10 rad/s.
+  RobotGeometry g = seed_robot_geometry();
+  g.stj_reading = StjReading::elevation;
+  const DesignCheck c = run_design_check(g);
+  EXPECT_NEAR(c.constrained_min_actuator_speed, 2.53, 0.005);
+}
+
+}  // namespace
+}  // namespace arcid
