@@ -151,7 +151,7 @@ ForwardSolution solve_forward(const RobotGeometry& g, const Eigen::Vector2d& len
     if (s == 0) guess_converged = true;
     if (!known) found.push_back(r);
   }
-  out.solutions = static_cast<int>(found.size());
+  for (const NewtonResult& r : found) out.solutions.push_back(r.q);
   if (found.empty()) {
     out.status = RobotStatus::no_solution;
     out.message = "no angles inside the workspace reach these leg lengths";

@@ -183,6 +183,46 @@ TEST(RobotForwardProblem, RoundTripOverTheWorkspace) {
   }
 }
 
+TEST(RobotForwardProblem, EverySolutionReachesTheLengths) {
+  // Across the fold (det J_q = 0 near θ_dp ≈ 9° at θ_ie = 0, L reading) two poses share their
+  // leg lengths: each reported solution must reproduce them and be a distinct pose.
+  const RobotGeometry g = seed_robot_geometry();
+  const Eigen::Vector2d q(20 * kDegree, 10 * kDegree);
+  const Eigen::Vector2d lengths = leg_lengths(g, q);
+  ForwardOptions options;
+  options.initial_guess = q;
+  const ForwardSolution s = solve_forward(g, lengths, options);
+  ASSERT_EQ(s.status, RobotStatus::multiple_solutions);
+  ASSERT_GE(s.solutions.size(), 2u);
+  ARCID_EXPECT_NEAR(s.q, q, 1e-9);  // the solution reached from the initial guess
+  for (std::size_t i = 0; i < s.solutions.size(); ++i) {
+    EXPECT_LT((leg_lengths(g, s.solutions[i]) - lengths).norm(), options.length_tolerance);
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GT((s.solutions[i] - s.solutions[j]).norm(), options.same_solution_tolerance);
+    }
+  }
+}
+
+TEST(RobotForwardProblem, OnTheSingularCurveTheStatusSaysSo) {
+  // Bisect det J_q = 0 along θ_dp at θ_ie = 0 and solve for the lengths there: the two branches
+  // merge, so the solution is not locally unique.
+  const RobotGeometry g = seed_robot_geometry();
+  const auto det = [&](double dp) {
+    return robot_state(g, Eigen::Vector2d(dp, 0)).constrained_jacobian.determinant();
+  };
+  double lo = 0.0, hi = 30 * kDegree;
+  ASSERT_LT(det(lo) * det(hi), 0.0);
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (det(lo) * det(mid) <= 0.0 ? hi : lo) = mid;
+  }
+  ForwardOptions options;
+  options.initial_guess = Eigen::Vector2d(lo, 0);
+  const ForwardSolution s = solve_forward(g, leg_lengths(g, options.initial_guess), options);
+  EXPECT_EQ(s.status, RobotStatus::singular) << s.solutions.size() << " solutions";
+  EXPECT_EQ(s.solutions.size(), 1u);
+}
+
 TEST(RobotForwardProblem, StatusesForBadInput) {
   const RobotGeometry g = seed_robot_geometry();
   EXPECT_EQ(solve_forward(g, Eigen::Vector2d(kNaN, 0.4)).status, RobotStatus::non_finite_input);

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
+#include <vector>
 
 #include "arcid/kinematics/dh_chain.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
@@ -46,8 +47,8 @@ enum class RobotStatus {
   ok,                  // a unique solution inside the workspace; q is written
   non_finite_input,    // NaN or infinite leg length; no output
   no_solution,         // no angles inside the workspace reach these lengths; no output
-  multiple_solutions,  // several distinct solutions in the workspace; q is the one nearest the
-                       // initial guess, `solutions` counts them
+  multiple_solutions,  // several distinct solutions in the workspace; q is the one reached from
+                       // (or nearest to) the initial guess, `solutions` lists them all
   singular,            // converged, but det J_q ≈ 0 at the solution: not locally unique
   not_run,
 };
@@ -62,9 +63,10 @@ struct ForwardOptions {
   int max_iterations = 50;
   // Leg lengths are O(0.4 m); 1e-12 m is ~1e4 ulp, reached in a few quadratic steps.
   double length_tolerance = 1e-12;
-  // Solutions closer than this (rad) are the same solution: far above the Newton accuracy
-  // (~1e-11 rad), far below any grid spacing.
-  double same_solution_tolerance = 1e-7;
+  // Solutions closer than this (rad, 0.006°) are one solution. Away from the singular curve
+  // Newton fixes the angles to ~1e-11 rad; on it the residual is quadratic in the angle error,
+  // so 1e-12 m leaves √(1e-12 m / L'') ≈ 1e-5 rad (L'' ~ 0.01 m/rad²) of scatter between starts.
+  double same_solution_tolerance = 1e-4;
   // |det J_q| below this (m²) is singular: J_q entries are O(0.1 m), det at neutral O(3e-3 m²).
   double singular_det_tolerance = 1e-9;
   // Solutions outside the workspace by more than this (rad) are not physical (joint limits).
@@ -77,7 +79,8 @@ struct ForwardSolution {
   Eigen::Vector2d q{kNaN, kNaN};  // (θ_dp, θ_ie), rad
   int iterations = 0;             // Newton iterations of the reported solution
   double residual = kNaN;         // ‖L(q) − L‖, m
-  int solutions = 0;              // distinct solutions found in the workspace
+  // Every distinct solution found in the workspace (the reported q among them).
+  std::vector<Eigen::Vector2d> solutions;
   [[nodiscard]] bool ok() const { return status == RobotStatus::ok; }
 };
 
