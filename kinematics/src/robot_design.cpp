@@ -57,13 +57,13 @@ DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& o
   std::vector<double> d1s = o.d1_values, d2s = o.d2_values;
   if (d1s.empty()) d1s = {g.d1_range.lo, g.d1_mean, g.d1_range.hi};
   if (d2s.empty()) d2s = {g.d2_range.lo, g.d2_mean, g.d2_range.hi};
+  DesignCheck c;
+  if (!(o.step_deg > 0.0) || !std::isfinite(o.step_deg)) return c;  // no grid: poses == 0, NaN
   const std::vector<double> dp = grid(o.workspace.theta_dp_deg, o.step_deg);
   const std::vector<double> ie = grid(o.workspace.theta_ie_deg, o.step_deg);
   const double ie_mid = o.workspace.theta_ie_deg.contains(0.0)
                             ? 0.0
                             : 0.5 * (o.workspace.theta_ie_deg.lo + o.workspace.theta_ie_deg.hi);
-
-  DesignCheck c;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   c.leg_length = {kInf, -kInf};
   c.a_omega_max = -kInf;

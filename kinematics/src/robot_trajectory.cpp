@@ -54,8 +54,7 @@ RobotTrajectory robot_trajectory(const RobotGeometry& g, const Exercise& e, cons
     out.message = "exercise values not finite, or duration or sample rate not positive";
     return out;
   }
-  // Sample-based extents: a sweep between samples cannot exceed the amplitude, so also check
-  // the analytic extremes center ± |amplitude|.
+  // The analytic extremes center ± |amplitude|, not only the samples' values.
   const auto within = [](const SineSweep& s, const Interval& range) {
     // 1e-9° absorbs the rounding of center ± amplitude exactly at a range end.
     return s.center_deg - std::abs(s.amplitude_deg) >= range.lo - 1e-9 &&

@@ -50,6 +50,16 @@ TEST(RobotDesign, IsDeterministicAndTwoDegreesAgreeWithOne) {
   EXPECT_NEAR(c.leg_length.hi, a.leg_length.hi, 1e-4);
 }
 
+TEST(RobotDesign, NoGridForABadStep) {
+  for (double step : {0.0, -1.0, kNaN}) {
+    DesignCheckOptions o;
+    o.step_deg = step;
+    const DesignCheck c = run_design_check(seed_robot_geometry(), o);
+    EXPECT_EQ(c.poses, 0);
+    EXPECT_TRUE(std::isnan(c.a_omega_max));
+  }
+}
+
 TEST(RobotDesign, LegLengthExtremesAreThoseOfTheGrid) {
   const RobotGeometry g = seed_robot_geometry();
   const DesignCheck c = run_design_check(g);

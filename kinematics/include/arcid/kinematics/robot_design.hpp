@@ -86,6 +86,7 @@ struct DesignCheck {
   std::vector<SettingSingularity> settings;
 };
 
+// A step_deg that is not a positive finite number gives no grid: poses == 0, results NaN.
 DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& options = {});
 
 }  // namespace arcid
