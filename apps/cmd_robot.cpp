@@ -131,7 +131,11 @@ std::vector<std::string> design_notes(const DesignCheck& c, const DesignRequirem
   notes.push_back(s.str());
   s.str("");
   const bool seed_requirements = r.ankle_torque == 200.0 && r.angular_velocity == 10.0;
-  if (seed_requirements) {
+  if (seed_requirements && c.settings.size() == 1) {
+    s << "At this single setting seed mode needs " << c.seed_min_actuator_force << " N and "
+      << c.seed_min_actuator_speed
+      << " m/s; the seed's 675 N and 2.1 m/s are extremes over the whole D1, D2 range.";
+  } else if (seed_requirements) {
     const bool force_ok = agrees(c.seed_min_actuator_force, seed.min_actuator_force, 0.5);
     const bool speed_ok = agrees(c.seed_min_actuator_speed, seed.min_actuator_speed, 0.05);
     s << "Seed mode (max over the workspace of sqrt(lambda_max(C)) = " << c.a_omega_max << " m) "

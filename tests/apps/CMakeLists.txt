@@ -46,6 +46,7 @@ arcid_cli_test(robot_design_json ARGS robot design --json --step-deg 2 EXIT 0
   STDOUT "\"leg_length_m\": \\[.*\"seed_mode\": {.*\"min_actuator_force_N\": 674\\.[5-9].*\"min_actuator_speed_mps\": 2\\.09.*\"constrained_mode\": {.*\"min_actuator_force_N\": null.*\"singular_inside_workspace\": true.*\"seed\": {")
 arcid_cli_test(robot_design_text ARGS robot design --reading S EXIT 0
   STDOUT "reading S.*leg length.*675.*singular inside workspace +yes")
+arcid_cli_test(robot_needs_subcommand ARGS robot EXIT 2 STDERR "subcommand")
 arcid_cli_test(robot_design_bad_reading ARGS robot design --reading X EXIT 2 STDERR "unknown STJ reading")
 arcid_cli_test(robot_tune_example
   ARGS robot tune --axes ${DATA}/robot_patient_axes.json --json --step-deg 2
