@@ -298,11 +298,37 @@ Axis3 axis_from(const json& axes, const std::string& name) {
                vector3_from(a.at("direction"), "axes." + name + ".direction")};
 }
 
+Transform3 rigid_transform_from(const json& rows, const std::string& path) {
+  const std::string what = path + ": frame.sole_T_input must be 4 rows of 4 numbers";
+  if (!rows.is_array() || rows.size() != 4) throw std::invalid_argument(what);
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    const json& row = rows[static_cast<std::size_t>(r)];
+    if (!row.is_array() || row.size() != 4) throw std::invalid_argument(what);
+    for (int c = 0; c < 4; ++c) {
+      const json& x = row[static_cast<std::size_t>(c)];
+      if (!x.is_number()) throw std::invalid_argument(what);
+      m(r, c) = x.get<double>();
+    }
+  }
+  // 1e-9: a rotation typed with 10 significant digits is orthonormal to about that.
+  const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
+      R.determinant() < 0.0 || !m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1))) {
+    throw std::invalid_argument(path + ": frame.sole_T_input is not a rigid transform");
+  }
+  Transform3 T = Transform3::Identity();
+  T.matrix() = m;
+  return T;
+}
+
 // Reads the axes written by `arcid identify --json` ({"axes": {"uaj": {point, direction},
 // "stj": {...}}}) plus two optional blocks this command defines:
 //   "units": "mm" | "m"   the input's length unit (default `default_units`);
 //   "frame": {"sole_T_input": 4×4 rows}   the rigid transform from the input (digitizer) frame
-//     into the sole frame of robot_tuning.hpp (default identity: the input is in the sole frame).
+//     into the sole frame of robot_tuning.hpp, translation in the input's unit, or
+//   "frame": {"heel": p, "toe": p, "medial": p}   three digitized sole landmarks defining it
+//     (sole_frame_from_landmarks); default identity: the input is in the sole frame.
 PatientAxes read_patient_axes(const std::string& path, const std::string& default_units) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
@@ -322,25 +348,22 @@ PatientAxes read_patient_axes(const std::string& path, const std::string& defaul
   }
   Transform3 sole_T_input = Transform3::Identity();
   if (j.contains("frame")) {
-    const json& rows = j.at("frame").at("sole_T_input");
-    if (!rows.is_array() || rows.size() != 4) {
-      throw std::invalid_argument(path + ": frame.sole_T_input must be 4 rows of 4");
-    }
-    Eigen::Matrix4d m;
-    for (int r = 0; r < 4; ++r) {
-      const json& row = rows[static_cast<std::size_t>(r)];
-      if (!row.is_array() || row.size() != 4) {
-        throw std::invalid_argument(path + ": frame.sole_T_input must be 4 rows of 4");
+    const json& frame = j.at("frame");
+    if (frame.is_object() && frame.contains("sole_T_input")) {
+      sole_T_input = rigid_transform_from(frame.at("sole_T_input"), path);
+    } else if (frame.is_object() && frame.contains("heel") && frame.contains("toe") &&
+               frame.contains("medial")) {
+      const auto landmarks = sole_frame_from_landmarks(
+          vector3_from(frame.at("heel"), "frame.heel"), vector3_from(frame.at("toe"), "frame.toe"),
+          vector3_from(frame.at("medial"), "frame.medial"));
+      if (!landmarks) {
+        throw std::invalid_argument(path + ": frame landmarks are coincident or collinear");
       }
-      for (int c = 0; c < 4; ++c) m(r, c) = row[static_cast<std::size_t>(c)].get<double>();
+      sole_T_input = *landmarks;
+    } else {
+      throw std::invalid_argument(
+          path + ": frame needs \"sole_T_input\" or \"heel\", \"toe\", \"medial\"");
     }
-    // 1e-9: a rotation typed with 10 significant digits is orthonormal to about that.
-    const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
-    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
-        R.determinant() < 0.0) {
-      throw std::invalid_argument(path + ": frame.sole_T_input is not a rigid transform");
-    }
-    sole_T_input.matrix() = m;
   }
   const double scale = units == "mm" ? 1e-3 : 1.0;
   for (Axis3* a : {&p.uaj, &p.stj}) {

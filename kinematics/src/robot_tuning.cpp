@@ -55,6 +55,25 @@ std::string_view to_string(TuningStatus status) {
   return "unknown";
 }
 
+std::optional<Transform3> sole_frame_from_landmarks(const Eigen::Vector3d& heel,
+                                                    const Eigen::Vector3d& toe,
+                                                    const Eigen::Vector3d& medial) {
+  if (!heel.allFinite() || !toe.allFinite() || !medial.allFinite()) return std::nullopt;
+  const Eigen::Vector3d forward = toe - heel;
+  const Eigen::Vector3d side = medial - heel;
+  // Relative to the landmarks' spread: below 1e-9 the frame's axes are rounding noise.
+  const double scale = std::max(forward.norm(), side.norm());
+  if (!(scale > 0.0) || forward.cross(side).norm() <= 1e-9 * scale * scale) return std::nullopt;
+  Eigen::Matrix3d input_R_sole;
+  input_R_sole.col(0) = forward.normalized();
+  input_R_sole.col(1) = (side - input_R_sole.col(0) * input_R_sole.col(0).dot(side)).normalized();
+  input_R_sole.col(2) = input_R_sole.col(0).cross(input_R_sole.col(1));
+  Transform3 sole_T_input = Transform3::Identity();
+  sole_T_input.linear() = input_R_sole.transpose();
+  sole_T_input.translation() = -(input_R_sole.transpose() * heel);
+  return sole_T_input;
+}
+
 PatientAxes patient_axes_from_ankle_model(const AnkleModel& model) {
   Eigen::Matrix3d sole_R_shank;
   sole_R_shank << 0, -1, 0, 0, 0, 1, -1, 0, 0;

@@ -61,3 +61,6 @@ arcid_cli_test(robot_trajectory_csv ARGS robot trajectory --duration 0.5 EXIT 0
   STDOUT "^t_s,theta_dp_deg,theta_ie_deg,omega_rad_s,L1_m,L2_m,Ldot1_mps,Ldot2_mps,tau1_N,tau2_N,det_jq_m2\n0,-5,0,")
 arcid_cli_test(robot_trajectory_too_fast ARGS robot trajectory --dp-frequency 3 --json EXIT 1
   STDERR "\"status\": \"too_fast\"")
+arcid_cli_test(robot_tune_sole_landmarks
+  ARGS robot tune --axes ${FIXTURES}/robot_axes_sole_landmarks.json --json --step-deg 2
+  EXIT 0 STDOUT "\"status\": \"ok\".*\"d1_m\": 0\\.04500000.*\"d2_m\": 0\\.07999999")

@@ -105,6 +105,24 @@ TEST(RobotTuning, ClampsOutOfRangeSettingsAndFlagsBadAxes) {
   EXPECT_TRUE(std::isnan(t.d1));
 }
 
+TEST(RobotTuning, SoleFrameFromLandmarks) {
+  // A known sole frame: turned 30° about z and shifted; landmarks placed in it and mapped out.
+  Transform3 input_T_sole = Transform3::Identity();
+  input_T_sole.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.1, -0.2, 1).normalized()));
+  input_T_sole.pretranslate(Eigen::Vector3d(120, -40, 15));
+  const Eigen::Vector3d heel(-60, 0, 0), toe(150, 0, 0), medial(20, 45, 0);
+  const auto sole_T_input =
+      sole_frame_from_landmarks(input_T_sole * heel, input_T_sole * toe, input_T_sole * medial);
+  ASSERT_TRUE(sole_T_input.has_value());
+  // The recovered frame is the known one with its origin moved to the heel.
+  const Transform3 expected = Eigen::Translation3d(-heel) * input_T_sole.inverse();
+  // Coordinates of O(200) composed twice: a few ulp of 200.
+  EXPECT_LT((sole_T_input->matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_FALSE(sole_frame_from_landmarks(heel, toe, Eigen::Vector3d(40, 0, 0)).has_value());
+  EXPECT_FALSE(sole_frame_from_landmarks(heel, heel, medial).has_value());
+  EXPECT_FALSE(sole_frame_from_landmarks(heel, toe, Eigen::Vector3d(kNaN, 0, 0)).has_value());
+}
+
 TEST(RobotTuning, AnkleModelInputGivesItsUajHeightAndTilt) {
   // KINEMATICS.md §1.2-1.3: the Dul & Johnson UAJ is 57.6 mm above P_f, tilted 7.3° from the
   // horizontal and turned 37.6° from the knee axis (printed to 0.1 mm / 0.1°).

@@ -23,12 +23,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 
 #include "arcid/core/types.hpp"
 #include "arcid/kinematics/ankle_model.hpp"
 #include "arcid/kinematics/robot_design.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/transform.hpp"
 
 namespace arcid {
 
@@ -37,6 +39,15 @@ struct PatientAxes {
   Axis3 uaj;
   Axis3 stj;
 };
+
+// The sole frame from three digitized sole landmarks (any frame, any unit): `heel` and `toe` on
+// the foot's midline (x from heel to toe; the heel is the origin) and a point on the `medial`
+// border (y toward it: left for a right foot; z = x × y up). Returns sole_T_input, the rigid
+// transform from the landmarks' frame into the sole frame (translation in the landmarks' unit),
+// or nullopt when the points are non-finite, coincident or collinear.
+std::optional<Transform3> sole_frame_from_landmarks(const Eigen::Vector3d& heel,
+                                                    const Eigen::Vector3d& toe,
+                                                    const Eigen::Vector3d& medial);
 
 // An ankle-model parameter set as input: its UAJ and STJ at standing moved from the shank frame
 // (x down, y posterior, z medial, mm) into the sole frame with origin P_f (x = −y_shank,
