@@ -58,7 +58,11 @@ DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& o
   if (d1s.empty()) d1s = {g.d1_range.lo, g.d1_mean, g.d1_range.hi};
   if (d2s.empty()) d2s = {g.d2_range.lo, g.d2_mean, g.d2_range.hi};
   DesignCheck c;
-  if (!(o.step_deg > 0.0) || !std::isfinite(o.step_deg)) return c;  // no grid: poses == 0, NaN
+  // No grid (poses == 0, results NaN) for a step that is not positive, or so fine that the grid
+  // would not fit an int.
+  const double span = std::max(o.workspace.theta_dp_deg.hi - o.workspace.theta_dp_deg.lo,
+                               o.workspace.theta_ie_deg.hi - o.workspace.theta_ie_deg.lo);
+  if (!(o.step_deg > 0.0) || !std::isfinite(o.step_deg) || !(span / o.step_deg < 1e5)) return c;
   const std::vector<double> dp = grid(o.workspace.theta_dp_deg, o.step_deg);
   const std::vector<double> ie = grid(o.workspace.theta_ie_deg, o.step_deg);
   const double ie_mid = o.workspace.theta_ie_deg.contains(0.0)

@@ -12,6 +12,8 @@ namespace arcid {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+// A cap that keeps the sample count an int and the memory use sane (~1 GB).
+constexpr double kMaxSamples = 1e7;
 
 double value_deg(const SineSweep& s, double t) {
   return s.center_deg +
@@ -49,9 +51,10 @@ RobotTrajectory robot_trajectory(const RobotGeometry& g, const Exercise& e, cons
   RobotTrajectory out;
   if (!finite(e.dp) || !finite(e.ie) || !e.ankle_torques.allFinite() ||
       !std::isfinite(e.duration) || !std::isfinite(e.sample_rate) || e.duration <= 0.0 ||
-      e.sample_rate <= 0.0) {
+      e.sample_rate <= 0.0 || e.duration * e.sample_rate > kMaxSamples) {
     out.status = TrajectoryStatus::invalid_exercise;
-    out.message = "exercise values not finite, or duration or sample rate not positive";
+    out.message =
+        "exercise values not finite, duration or sample rate not positive, or too many samples";
     return out;
   }
   // The analytic extremes center ± |amplitude|, not only the samples' values.

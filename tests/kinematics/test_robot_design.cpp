@@ -51,7 +51,7 @@ TEST(RobotDesign, IsDeterministicAndTwoDegreesAgreeWithOne) {
 }
 
 TEST(RobotDesign, NoGridForABadStep) {
-  for (double step : {0.0, -1.0, kNaN}) {
+  for (double step : {0.0, -1.0, kNaN, 1e-9}) {
     DesignCheckOptions o;
     o.step_deg = step;
     const DesignCheck c = run_design_check(seed_robot_geometry(), o);

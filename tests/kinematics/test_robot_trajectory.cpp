@@ -66,6 +66,9 @@ TEST(RobotTrajectory, RefusesSweepsOutsideTheRangesOrTooFast) {
   bad.duration = 0.0;
   EXPECT_EQ(robot_trajectory(g, bad).status, TrajectoryStatus::invalid_exercise);
   bad = Exercise{};
+  bad.sample_rate = 1e12;
+  EXPECT_EQ(robot_trajectory(g, bad).status, TrajectoryStatus::invalid_exercise);
+  bad = Exercise{};
   bad.ie.center_deg = kNaN;
   EXPECT_EQ(robot_trajectory(g, bad).status, TrajectoryStatus::invalid_exercise);
 }

@@ -86,7 +86,8 @@ struct DesignCheck {
   std::vector<SettingSingularity> settings;
 };
 
-// A step_deg that is not a positive finite number gives no grid: poses == 0, results NaN.
+// A step_deg that is not positive, or finer than 1e-5 of the angle spans, gives no grid:
+// poses == 0, results NaN.
 DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& options = {});
 
 }  // namespace arcid

@@ -49,7 +49,7 @@ struct TrajectorySample {
 
 enum class TrajectoryStatus {
   ok,
-  invalid_exercise,   // non-finite values, duration ≤ 0 or sample rate ≤ 0; no samples
+  invalid_exercise,   // non-finite values, duration or sample rate ≤ 0, > 1e7 samples; none
   outside_workspace,  // the sweep leaves the angle ranges; no samples
   too_fast,           // the platform's ‖ω‖ exceeds the angular-velocity bound; no samples
 };
