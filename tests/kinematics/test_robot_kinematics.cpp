@@ -111,26 +111,48 @@ TEST(RobotChain, ElevationReadingScalesWithTheSettingsAndTr) {
                     kPrinted4);
 }
 
-TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
-  // Both forms compose a handful of rotations of O(1) entries and translations of O(0.5 m):
-  // rounding stays within a few ulp of 0.5 m (KINEMATICS.md measured 7e-16).
+// Both forms compose a handful of rotations of O(1) entries and translations of O(0.5 m): a few
+// ulp of 0.5 m (KINEMATICS.md measured 7e-16). dh_from_lines takes x₁ from the difference of the
+// two feet of the UAJ-STJ common normal, whose rounding is ε·(0.1 m) against its length a₁, so
+// the agreement degrades as 0.1 m / a₁ where the axes nearly intersect (in the L reading they do
+// at D2 ≈ 1.016·D1, inside the D box).
+double dh_tolerance(const DhChain& chain) {
   constexpr double kTolerance = 4e-15;
+  return kTolerance * (1.0 + 0.1 / chain.links[0].parameters.a);
+}
+
+TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
   boost::random::mt19937_64 engine(20261213);
   boost::random::uniform_real_distribution<double> dp(-40 * kDegree, 30 * kDegree);
   boost::random::uniform_real_distribution<double> ie(-20 * kDegree, 20 * kDegree);
   boost::random::uniform_real_distribution<double> d1(0.035, 0.056), d2(0.054, 0.093);
-  double worst = 0.0;
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
-    for (int trial = 0; trial < 200; ++trial) {
+    for (int trial = 0; trial < 2000; ++trial) {
       const RobotGeometry g = geometry(r, d1(engine), d2(engine));
       const DhChain chain = robot_chain(g);
       const Eigen::Vector2d q(dp(engine), ie(engine));
       const Eigen::Matrix4d diff =
           forward_kinematics(chain, q).matrix() - base_T_platform(g, q).matrix();
-      worst = std::max(worst, diff.cwiseAbs().maxCoeff());
+      ASSERT_LT(diff.cwiseAbs().maxCoeff(), dh_tolerance(chain))
+          << to_string(r) << " trial " << trial << " a1 = " << chain.links[0].parameters.a;
     }
   }
-  EXPECT_LT(worst, kTolerance);
+}
+
+TEST(RobotChain, IntersectingUajAndStjInTheLiteralReading) {
+  // The axes meet where the heel offset w = (−D1, 0, −D2) is normal to z₀ × z₁.
+  const RobotGeometry mean = seed_robot_geometry();
+  const Eigen::Vector3d n = uaj_axis(mean).direction.cross(stj_axis_neutral(mean).direction);
+  const double d1 = 0.0556, d2 = -d1 * n.x() / n.z();
+  ASSERT_TRUE(mean.d2_range.contains(d2));
+  const RobotGeometry g = with_settings(mean, d1, d2);
+  const DhChain chain = robot_chain(g);
+  EXPECT_LT(chain.links[0].parameters.a, 1e-15);
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-0.6, 0.3)}) {
+    const Eigen::Matrix4d diff =
+        forward_kinematics(chain, q).matrix() - base_T_platform(g, q).matrix();
+    EXPECT_LT(diff.cwiseAbs().maxCoeff(), 4e-15);
+  }
 }
 
 TEST(RobotChain, NeutralPoseAndSigns) {
