@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "arcid/fitters/circle2/moments.hpp"
 #include "run_fit.hpp"
 
 namespace arcid::detail {
@@ -41,6 +42,17 @@ GeometricPass geometric_pass(Points2 points, const Normalization2& normalization
 
 bool runaway_circle(const Eigen::Vector3d& abR) {
   return !plausible_normalized_circle(Circle2{abR.head<2>(), abR[2]});
+}
+
+bool no_better_than_line(Points2 points, const Normalization2& normalization, double cost) {
+  const CircleMoments m = compute_circle_moments(points, normalization);
+  // Smallest eigenvalue of the 2×2 scatter [[Muu, Muv], [Muv, Mvv]] (mean squared distance to
+  // the TLS line), as det/λ_max to avoid cancelling the large eigenvalue against the trace.
+  const double half_trace = 0.5 * (m.Muu + m.Mvv);
+  const double lambda_max =
+      half_trace + std::sqrt(0.25 * (m.Muu - m.Mvv) * (m.Muu - m.Mvv) + m.Muv * m.Muv);
+  const double lambda_min = (m.Muu * m.Mvv - m.Muv * m.Muv) / lambda_max;
+  return !(cost < static_cast<double>(m.n) * lambda_min);
 }
 
 }  // namespace arcid::detail

@@ -36,4 +36,11 @@ inline bool gradient_converged(const Eigen::Vector3d& gradient, double radius, d
 // "circle too big"); the same bound as run_circle2_fit's plausibility check.
 bool runaway_circle(const Eigen::Vector3d& abR);
 
+// A slow runaway never reaches that bound: along it F decreases towards the cost of the best
+// straight line with a gradient ~ 1/R², which passes any gradient test at a large but finite R
+// (Chernov's "W example" stops at R ≈ 1e4–1e5 from a Taubin start). A circle whose F is not below
+// the total-least-squares line's Σ(distance)² is therefore no finite minimum: the fit is
+// degenerate. One pass over the points.
+bool no_better_than_line(Points2 points, const Normalization2& normalization, double cost);
+
 }  // namespace arcid::detail

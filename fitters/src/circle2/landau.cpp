@@ -93,12 +93,14 @@ Circle2Fit fit_circle_landau(Points2 points, const LandauOptions& options) {
         }
         if (!accepted) x = T(plain, x1.radius);
       }
-      if (runaway(x)) {
-        fit.summary =
-            fit_failure(FitStatus::degenerate_input,
-                        "geometric fit runs away to a line: no finite circle", iterations());
-        return fit;
-      }
+      if (runaway(x)) break;
+    }
+    if (runaway(x) || detail::no_better_than_line(p, norm, x.cost)) {
+      fit.summary = fit_failure(
+          FitStatus::degenerate_input,
+          "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+          iterations());
+      return fit;
     }
     fit.circle = {x.center, x.radius};
     fit.summary = converged(x) ? fit_success("converged (gradient)", iterations(), x.cost)

@@ -20,6 +20,13 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
     double lambda = options.initial_lambda;
     int iterations = 0;
     const auto result = [&](std::string_view message, FitStatus status) {
+      if (detail::no_better_than_line(p, norm, pass.cost)) {
+        fit.summary = fit_failure(
+            FitStatus::degenerate_input,
+            "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+            iterations);
+        return fit;
+      }
       fit.circle = {theta.head<2>(), theta[2]};
       fit.summary = fit_success(message, iterations, pass.cost, status);
       return fit;
@@ -46,9 +53,10 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
         return result("converged (no step decreases F in floating point)", FitStatus::ok);
       lambda *= 0.004;  // undo the loop's last ×10, then Chernov's ×0.04
       if (detail::runaway_circle(theta)) {
-        fit.summary =
-            fit_failure(FitStatus::degenerate_input,
-                        "geometric fit runs away to a line: no finite circle", iterations);
+        fit.summary = fit_failure(
+            FitStatus::degenerate_input,
+            "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+            iterations);
         return fit;
       }
     }

@@ -62,7 +62,6 @@ Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& opt
                                             ? ceres::DOGLEG
                                             : ceres::LEVENBERG_MARQUARDT;
     solver.linear_solver_type = ceres::DENSE_QR;
-    solver.max_num_iterations = options.max_iterations;
     // Ceres tests max_j |g_j| with g = Jᵀr of ½Σr², i.e. n times our per-point gradient.
     const double n = static_cast<double>(q.cols());
     solver.gradient_tolerance = options.gradient_tolerance * std::max(1.0, theta[2]) * n;
@@ -71,30 +70,40 @@ Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& opt
     solver.logging_type = ceres::SILENT;
     solver.minimizer_progress_to_stdout = false;
     solver.num_threads = 1;
+    solver.max_num_iterations = options.max_iterations;
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
-
     const int iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+
     const Eigen::Vector3d abR(theta[0], theta[1], theta[2]);
     if (!abR.allFinite() || summary.termination_type == ceres::FAILURE ||
         summary.termination_type == ceres::USER_FAILURE) {
       fit.summary = fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations);
       return fit;
     }
-    if (detail::runaway_circle(abR)) {
-      fit.summary = fit_failure(FitStatus::degenerate_input,
-                                "geometric fit runs away to a line: no finite circle", iterations);
+    const double cost = 2.0 * summary.final_cost;  // Ceres' cost is ½Σr²
+    if (detail::runaway_circle(abR) || detail::no_better_than_line(p, norm, cost)) {
+      fit.summary = fit_failure(
+          FitStatus::degenerate_input,
+          "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+          iterations);
       return fit;
     }
     fit.circle = {abR.head<2>(), abR[2]};
-    const double cost = 2.0 * summary.final_cost;  // Ceres' cost is ½Σr²
     if (summary.termination_type == ceres::NO_CONVERGENCE) {
       fit.summary =
           fit_success("Ceres: iteration cap reached", iterations, cost, FitStatus::max_iterations);
     } else {
-      // CONVERGENCE with function and parameter tolerances off: the gradient test, or a trust
-      // region shrunk below Ceres' minimum radius (no step decreases F in floating point).
-      fit.summary = fit_success("converged (Ceres trust region)", iterations, cost);
+      // Even with the function tolerance at its minimum, 0, Ceres stops when a trial step leaves
+      // the cost exactly unchanged. F = Σ(r_i − R)² cannot resolve parameter changes below
+      // ~σ·√(ε/λ_min) (σ the rms residual, λ_min the flattest curvature of F/2n), so near the
+      // minimum this can happen before the gradient test is met; the result is then that close
+      // to the minimum instead. The message says which rule stopped it.
+      const detail::GeometricPass pass = detail::geometric_pass(p, norm, abR);
+      fit.summary =
+          detail::gradient_converged(pass.jtg, abR[2], options.gradient_tolerance)
+              ? fit_success("converged (gradient)", iterations, cost)
+              : fit_success("converged (cost unchanged in floating point)", iterations, cost);
     }
     return fit;
   });

@@ -11,7 +11,9 @@ struct TrustRegionOptions {
   int max_iterations = 100;  // Ceres iterations (successful + unsuccessful steps)
   // The same gradient rule as LmOptions::gradient_tolerance (max_j |∂(F/2n)/∂θ_j| ≤
   // tolerance · max(1, R) in normalized coordinates, R of the start); Ceres' function and
-  // parameter tolerances, which are step-size rules, are switched off.
+  // parameter tolerances, which are step-size rules, are switched off (but Ceres still stops when
+  // a step leaves the cost exactly unchanged, which bounds the accuracy at ~σ·√(ε/λ_min) in
+  // normalized units, σ the rms residual and λ_min the flattest curvature of F/2n).
   double gradient_tolerance = 1e-12;
 };
 
