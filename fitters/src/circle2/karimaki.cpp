@@ -135,8 +135,9 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const KarimakiOp
                 : options.noise_sigma;
   const Eigen::Matrix3d cov_normalized = result.W_mean.inverse() / n;  // (Σ∇ε∇εᵀ)⁻¹, unit σ
   const Eigen::Vector3d units(1.0 / scale, 1.0, scale);
-  k.covariance_rho_phi_d =
-      k.sigma * k.sigma * units.asDiagonal() * cov_normalized * units.asDiagonal();
+  const double sigma_normalized = k.sigma / scale;
+  k.covariance_rho_phi_d = sigma_normalized * sigma_normalized * units.asDiagonal() *
+                           cov_normalized * units.asDiagonal();
   // Jacobian of (a, b, R) = (x₀ + (d + 1/ρ) sin φ, y₀ − (d + 1/ρ) cos φ, 1/|ρ|).
   const double s = std::sin(k.phi), c = std::cos(k.phi), arm = k.d + 1.0 / k.rho;
   const double inv_rho2 = 1.0 / (k.rho * k.rho);

@@ -15,7 +15,8 @@ struct KarimakiOptions {
 };
 
 // Karimäki's parameters relative to a reference point O (input units and frame): signed
-// curvature ρ (1/length; > 0 when the points run counter-clockwise about the centre), direction
+// curvature ρ (1/length; > 0 when the centre lies to the right of the direction of travel, i.e.
+// the points run clockwise about it), direction
 // φ (radians) of the tangent (cos φ, sin φ) at the point of closest approach (PCA) to O, pointing
 // from the first point towards the last, and signed distance d of the PCA from O, so that
 //   PCA = O + d·(sin φ, −cos φ),  centre = O + (d + 1/ρ)·(sin φ, −cos φ),  R = 1/|ρ|.
