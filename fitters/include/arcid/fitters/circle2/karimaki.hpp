@@ -7,7 +7,10 @@ namespace arcid {
 
 struct KarimakiOptions {
   // Apply Karimäki's first-order correction for the factor (1 + ρd)² that the closed form drops
-  // from χ²; with it the fit equals the exact least-squares fit to first order.
+  // from χ² = Σε²: one Gauss–Newton step with the error matrix towards the minimum of χ². With
+  // ε = ½ρ(‖p − c‖² − R²) that χ² is Pratt's objective, so the corrected fit lands close to
+  // Pratt's (checked in tests/fitters/test_circle2_identities.cpp); all of these agree with the
+  // geometric fit to first order in σ and differ at O(σ²).
   bool correction = true;
   // Noise standard deviation per coordinate, in input units, for the covariance (unit weights:
   // Cov = σ²·W⁻¹). NaN: estimated from the fit as σ̂² = χ²/(n − 3) (NaN when n = 3).

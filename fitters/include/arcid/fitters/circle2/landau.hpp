@@ -7,7 +7,8 @@ struct LandauOptions {
   Circle2Start start = Circle2Start::hyper;
   // Passes over the points (fixed-point evaluations). The plain iteration converges linearly
   // with a rate → 1 as the arc shrinks: a 60° arc needs thousands to reach the gradient
-  // tolerance below (METHODS.md §2.3); the accelerated variant needs tens.
+  // tolerance below (METHODS.md §2.3); the accelerated variant needs tens. Checked before each
+  // step, and an accelerated step takes up to 5 passes, so it may overshoot by up to 4.
   int max_iterations = 200000;
   // The same gradient rule as the other geometric fits (LmOptions::gradient_tolerance): stop when
   // max_j |∂(F/2n)/∂c_j| ≤ tolerance · max(1, R) at R = ⟨r_i⟩, in normalized coordinates.
