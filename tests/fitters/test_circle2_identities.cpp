@@ -21,6 +21,7 @@
 #include "arcid/fitters/circle2/pratt.hpp"
 #include "arcid/fitters/circle2/thomas.hpp"
 #include "arcid/fitters/circle2/trust_region.hpp"
+#include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
 #include "eigen_assert.hpp"
 
@@ -126,13 +127,17 @@ TEST(Circle2Identities, GeometricFitsConvergeToTheSameMinimum) {
     fast.accelerated = true;
     TrustRegionOptions dogleg;
     dogleg.strategy = TrustRegionOptions::Strategy::dogleg;
-    const std::vector<std::pair<std::string, Circle2Fit>> others{
+    std::vector<std::pair<std::string, Circle2Fit>> others{
         {"lm from kasa", fit_circle_lm(p, lm_kasa_start)},
         {"trust-region", fit_circle_trust_region(p)},
         {"trust-region dogleg", fit_circle_trust_region(p, dogleg)},
         {"landau", fit_circle_landau(p)},
         {"landau accelerated", fit_circle_landau(p, fast)},
     };
+    // Every registered method that claims the geometric minimum, with its defaults.
+    for (const Circle2Method& m : circle2_methods()) {
+      if (m.geometric_minimum) others.emplace_back(std::string(m.name), m.fit(p));
+    }
     // Each fit stops with max_j |∂(F/2n)/∂θ_j| ≤ g = 1e-12·max(1, R) (normalized units), so it is
     // within √3·g/λ_min of the minimum, λ_min the flattest curvature of F/2n; two fits are within
     // twice that, and a factor 2 covers the Gauss–Newton approximation of the curvature. On the
