@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -53,8 +54,8 @@ std::array<ValueRange, 3> box_extremes(const Objective& f, const Box& box, bool 
                                        double tolerance) {
   const Eigen::Index dim = box.lo.size();
   std::array<double, 3> lo_value, hi_value;
-  lo_value.fill(INFINITY);
-  hi_value.fill(-INFINITY);
+  lo_value.fill(std::numeric_limits<double>::infinity());
+  hi_value.fill(-std::numeric_limits<double>::infinity());
   std::array<Eigen::VectorXd, 3> lo_arg, hi_arg;
   Eigen::VectorXi index = Eigen::VectorXi::Zero(dim);
   Eigen::VectorXd x(dim);
@@ -64,8 +65,14 @@ std::array<ValueRange, 3> box_extremes(const Objective& f, const Box& box, bool 
     }
     const Eigen::Vector3d v = f(x);
     for (int k = 0; k < 3; ++k) {
-      if (v(k) < lo_value[k]) lo_value[k] = v(k), lo_arg[k] = x;
-      if (v(k) > hi_value[k]) hi_value[k] = v(k), hi_arg[k] = x;
+      if (v(k) < lo_value[k]) {
+        lo_value[k] = v(k);
+        lo_arg[k] = x;
+      }
+      if (v(k) > hi_value[k]) {
+        hi_value[k] = v(k);
+        hi_arg[k] = x;
+      }
     }
     // Mixed-radix counter over the grid.
     Eigen::Index d = 0;

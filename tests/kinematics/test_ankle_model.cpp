@@ -65,6 +65,9 @@ TEST(AnkleModel, ChainEqualsRotationsAboutTheAxes) {
                                   rotation_about_line(model.stj(0), a.ie_deg * kRadPerDeg) *
                                   model.shank_T_foot({});
       ARCID_EXPECT_NEAR(model.shank_T_foot(a).matrix(), expected.matrix(), kTight);
+      const Eigen::Vector2d q(a.dp_deg * kRadPerDeg, a.ie_deg * kRadPerDeg);
+      ARCID_EXPECT_NEAR(forward_kinematics(standard_to_modified(model.dh_chain()), q).matrix(),
+                        expected.matrix(), kTight);
       // The talus carries the STJ: at θdp it is the standing STJ turned about the UAJ.
       const Transform3 turn = rotation_about_line(model.uaj(), a.dp_deg * kRadPerDeg);
       const Axis3 stj = model.stj(a.dp_deg);

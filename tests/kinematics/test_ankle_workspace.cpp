@@ -122,7 +122,10 @@ TEST(AnkleWorkspace, LeftFootMirrorsTheMedialAxis) {
 }
 
 TEST(AnkleWorkspace, AxisAngles) {
-  const AnkleWorkspace w = compute_ankle_workspace(AnkleParameters::dul_johnson());
+  WorkspaceOptions cheap;  // the angles do not depend on the sampling
+  cheap.uncertainty_levels = 2;
+  cheap.uncertain_input_step_deg = 40.0;
+  const AnkleWorkspace w = compute_ankle_workspace(AnkleParameters::dul_johnson(), cheap);
   EXPECT_NEAR(w.knee_uaj_deg, 38.23, 0.01);
   EXPECT_NEAR(w.uaj_stj_deg, 60.21, 0.01);
 }

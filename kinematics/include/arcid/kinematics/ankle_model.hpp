@@ -95,6 +95,7 @@ class AnkleModel {
 
   // The D-H chain shank → foot (standard convention): row 0 the fixed knee row, row 1 the UAJ
   // (θ = θ2° + θdp), row 2 the STJ (θ = θ3° + θie), tool = foot frame. q = (θdp, θie) in radians.
+  // standard_to_modified(dh_chain()) is the same chain in the modified convention.
   const DhChain& dh_chain() const { return chain_; }
   // The UAJ → STJ row with the UAJ at θdp: the ground truth an identification of both axes
   // should recover (a, α; d and θ depend on the chosen frames).
