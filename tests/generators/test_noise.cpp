@@ -140,5 +140,17 @@ TEST(Noise, ZeroSigmaKeepsPointsExactAndInvalidModelsAreReported) {
   EXPECT_TRUE(validate(NoiseModel::student_t(0.04, 3.0)).empty());
 }
 
+TEST(Noise, PlanarPointsUseTheFirstTwoAxisSigmas) {
+  const Eigen::Vector3d s(0.02, 0.3, 100.0);  // σ_z must not leak into 2D points
+  const Eigen::Matrix2Xd exact = Eigen::Matrix2Xd::Zero(2, kN);
+  Engine engine(test::seed_for("Noise.Planar"));
+  const Eigen::Matrix2Xd e = add_noise(exact, NoiseModel::anisotropic(s), engine).points;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(variance(e.row(k).transpose().array()), s(k) * s(k),
+                kZ * variance_se(s(k), 3.0, kN))
+        << "axis " << k;
+  }
+}
+
 }  // namespace
 }  // namespace arcid::gen
