@@ -12,5 +12,8 @@ void add_list_command(CLI::App& app, int& exit_code);
 void add_fit2d_command(CLI::App& app, int& exit_code);
 void add_ankle_command(CLI::App& app, int& exit_code);
 void add_robot_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);
+void add_reproduce_command(CLI::App& app, int& exit_code);
+void add_report_command(CLI::App& app, int& exit_code);
 
 }  // namespace arcid::cli

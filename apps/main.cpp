@@ -3,8 +3,11 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "process_group.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"arcid: circle, plane and rotation-axis identification from measured points"};
   app.require_subcommand(1);
   int exit_code = 0;
@@ -12,6 +15,9 @@ int main(int argc, char** argv) {
   arcid::cli::add_fit2d_command(app, exit_code);
   arcid::cli::add_ankle_command(app, exit_code);
   arcid::cli::add_robot_command(app, exit_code);
+  arcid::cli::add_run_command(app, exit_code);
+  arcid::cli::add_reproduce_command(app, exit_code);
+  arcid::cli::add_report_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -22,4 +28,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  arcid::cli::init_process_group(argc, argv);
+  const int rc = run(argc, argv);
+  arcid::cli::finalize_process_group();
+  return rc;
 }

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the Release configuration and runs it.
+# The main job: installs what is missing, builds the Release configuration, runs every experiment
+# and writes the report (out/report/index.html and out/report/report.md).
+#   bash scripts/main.sh            # the full run (about 10 minutes on 2 cores)
+#   bash scripts/main.sh --quick    # smoke-test sizes (about a minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
-build/bin/arcid list
-build/bin/arcid fit2d --method hyper --input data/arc60_sigma006.csv
+build/bin/arcid reproduce --out out "$@"

@@ -28,3 +28,22 @@ arcid_add_test(test_kinematics_robot
 
 add_subdirectory(apps)
 add_subdirectory(install)
+arcid_add_test(test_experiments
+  SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+  LIBS arcid::experiments)
+add_test(NAME experiments.kill_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_resume.sh $<TARGET_FILE:arcid>)
+set_tests_properties(experiments.kill_resume PROPERTIES PASS_REGULAR_EXPRESSION "byte-identical")
+if(ARCID_WITH_MPI)
+  add_test(NAME experiments.mpi_two_ranks
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/mpi_compare.sh $<TARGET_FILE:arcid>)
+  set_tests_properties(experiments.mpi_two_ranks PROPERTIES
+    PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+add_test(NAME reports.fixture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
+          ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)
+add_test(NAME reproduce.quick
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid> --reproduce)
+set_tests_properties(reports.fixture reproduce.quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "report: complete" TIMEOUT 900)

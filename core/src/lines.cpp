@@ -50,7 +50,13 @@ DhStep dh_from_lines(const DhFrame& frame, const Axis3& next_axis, double parall
   Eigen::Vector3d x1 = frame.x;
   Eigen::Vector3d foot0 = cn.foot_first;
   switch (cn.kind) {
-    case LinePairKind::skew:
+    case LinePairKind::skew: {
+      // Along z0 × z1 (exact direction), oriented from line i to line i+1: the difference of
+      // the two feet alone loses its direction when the lines nearly intersect.
+      const Eigen::Vector3d n = z0.cross(z1).normalized();
+      x1 = n.dot(cn.foot_second - cn.foot_first) < 0.0 ? Eigen::Vector3d(-n) : n;
+      break;
+    }
     case LinePairKind::parallel:
       x1 = (cn.foot_second - cn.foot_first).normalized();
       break;

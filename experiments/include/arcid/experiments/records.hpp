@@ -1,0 +1,64 @@
+// Per-trial results of a Monte Carlo study and their aggregation per (scenario, method).
+//
+// Error conventions (all in the units of the experiment's points):
+//   center_error   ‖ĉ − c‖ ≥ 0
+//   radius_error   R̂ − R (signed: its mean is the radius bias)
+//   q              eᵀ·KCR⁻¹·e with `q_dof` degrees of freedom (3 for 2D circles, 6 in space);
+//                  an efficient unbiased Gaussian estimator has q ~ χ²_dof
+//   axis_angle_deg angle between estimated and true axis as lines (modulo sign), degrees
+//   axis_distance  distance of the true circle centre from the estimated axis line
+// Experiments may add named extra metrics (e.g. D-H parameter errors).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "arcid/core/status.hpp"
+#include "arcid/experiments/stats.hpp"
+
+namespace arcid::exp {
+
+struct TrialRecord {
+  int scenario = 0;  // index into the study's scenarios
+  int method = 0;    // index into the study's methods
+  std::int64_t trial = 0;
+  FitStatus status = FitStatus::not_run;
+  int iterations = 0;
+  // A failure (METHODS.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed trials
+  // count in failure_rate and are excluded from every error statistic.
+  bool failed = true;
+  double center_error = kNaNd;
+  double radius_error = kNaNd;
+  double q = kNaNd;
+  double axis_angle_deg = kNaNd;
+  double axis_distance = kNaNd;
+  std::vector<double> extra;  // experiment-specific metrics, in the study's extra_metrics order
+
+  static constexpr double kNaNd = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Scenario descriptor: what the trials of one cell have in common.
+struct Scenario {
+  std::string name;  // unique within the study; also seeds the scenario's random streams
+  int n_points = 0;
+  double sigma = 0.0;
+  std::vector<std::pair<std::string, double>> parameters;  // e.g. {"arc_deg", 60}
+};
+
+struct SummaryRow {
+  int scenario = 0;
+  int method = 0;
+  int trials = 0;
+  int failures = 0;
+  double mean_iterations = 0.0;
+  SampleStats center_error, radius_error, abs_radius_error, q, axis_angle_deg, axis_distance;
+  std::vector<SampleStats> extra;
+};
+
+// Groups records by (scenario, method), in scenario-major order of first appearance.
+std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n_scenarios,
+                                  int n_methods, std::size_t n_extra);
+
+}  // namespace arcid::exp

@@ -1,0 +1,13 @@
+// Internal: the descriptor of each experiment, defined in its own exp_<name>.cpp.
+#pragma once
+
+#include "arcid/experiments/experiment.hpp"
+
+namespace arcid::exp {
+
+Experiment fitter_comparison_experiment();
+Experiment noise_arc_sweep_experiment();
+Experiment ankle_workspace_experiment();
+Experiment robot_design_experiment();
+
+}  // namespace arcid::exp
