@@ -4,5 +4,6 @@ arcid_add_module(reports
           src/section_fitter_comparison.cpp src/section_noise_arc_sweep.cpp
           src/section_ankle_workspace.cpp
           src/section_robot_design.cpp
+          src/section_mpi_scaling.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

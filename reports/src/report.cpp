@@ -28,6 +28,8 @@ constexpr std::array kSections{
                     &render_ankle_workspace},
     SectionRenderer{"robot-design", "The 2-DOF ankle robot: design check (sec. 3.3)",
                     &render_robot_design},
+    SectionRenderer{"mpi-scaling", "Scaling of a run over threads and MPI ranks",
+                    &render_mpi_scaling},
 };
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {
