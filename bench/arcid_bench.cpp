@@ -36,6 +36,12 @@ struct Scenario2 {
 };
 constexpr Scenario2 kScenarios2[] = {{"arc60", 60.0, 0.06}, {"full", 360.0, 0.01}};
 constexpr int kSizes[] = {3, 8, 20, 66, 100, 1000, 10000, 100000};
+// Iterative (non-optimiser) methods such as Landau take ~10^4 sweeps on the 60° arc, i.e. ~10 s
+// per fit at N = 10^5; above this size they are skipped so the default run stays under 5 minutes.
+constexpr int kMaxIterativeSize = 10000;
+// Default --benchmark_min_time (seconds) unless the caller gives one: 168+ benchmarks at the
+// library default of 0.5 s would take well over the 5-minute budget of the default run.
+constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
 
 gen::Arc2Trial make_input(const Scenario2& s, int n) {
   gen::Arc2Spec spec;
@@ -53,6 +59,7 @@ void register_circle2() {
     for (const Scenario2& s : kScenarios2) {
       for (const int n : kSizes) {
         if (n < m.min_points) continue;
+        if (m.family == MethodFamily::iterative && n > kMaxIterativeSize) continue;
         const std::string name =
             "circle2/" + std::string(m.name) + "/" + s.name + "/" + std::to_string(n);
         benchmark::RegisterBenchmark(name.c_str(), [&m, s, n](benchmark::State& state) {
@@ -90,17 +97,18 @@ void register_moments() {
   }
 }
 
-// Collects every run so the summary can relate each fit to the reference kernel.
+// Collects every run so the summary can relate each fit to the reference kernel. CPU time, not
+// wall time: on a shared, loaded machine wall time includes time the process was descheduled.
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (!r.error_occurred && r.run_type == Run::RT_Iteration) {
-        ns_[r.benchmark_name()] = r.GetAdjustedRealTime() *
-                                  (r.time_unit == benchmark::kNanosecond ? 1.0
-                                   : r.time_unit == benchmark::kMicrosecond ? 1e3
-                                   : r.time_unit == benchmark::kMillisecond ? 1e6
-                                                                            : 1e9);
+        ns_[r.benchmark_name()] =
+            r.GetAdjustedCPUTime() * (r.time_unit == benchmark::kNanosecond    ? 1.0
+                                      : r.time_unit == benchmark::kMicrosecond ? 1e3
+                                      : r.time_unit == benchmark::kMillisecond ? 1e6
+                                                                               : 1e9);
       }
     }
     ConsoleReporter::ReportRuns(runs);
@@ -113,7 +121,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 
 std::string summary_table(const std::map<std::string, double>& ns) {
   std::string out =
-      "| benchmark | time per fit (ns) | ns per point | × moments kernel |\n|---|---|---|---|\n";
+      "| benchmark | CPU time per fit (ns) | ns per point | × moments kernel "
+      "|\n|---|---|---|---|\n";
   char line[256];
   for (const auto& [name, t] : ns) {
     const auto last = name.rfind('/');
@@ -132,14 +141,18 @@ std::string summary_table(const std::map<std::string, double>& ns) {
 int main(int argc, char** argv) {
   std::string summary_path;
   std::vector<char*> args;
+  bool min_time_given = false;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--summary=", 0) == 0) {
       summary_path = a.substr(10);
     } else {
+      min_time_given = min_time_given || a.rfind("--benchmark_min_time", 0) == 0;
       args.push_back(argv[i]);
     }
   }
+  std::string min_time_arg = kDefaultMinTime;
+  if (!min_time_given) args.push_back(min_time_arg.data());
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
