@@ -4,6 +4,11 @@
 //                                     full (full circle, σ = 0.01 R)
 //   moments/<N>                       the reference kernel: one pass accumulating the centred
 //                                     moments, the minimum work of any algebraic fit
+//   mc/fitter-comparison/threads:<T>  Monte Carlo runner throughput (fits/s), 1, 2 and all threads
+//
+// Default run (< 5 minutes): --benchmark_min_time=0.1 unless given; iterative methods (Landau)
+// only up to N = 10^4. The summary adds the median iterations of the geometric fits on the 60°
+// arc over seeded trials.
 //
 // Inputs are built before the timed loop; results are DoNotOptimize'd; counters report accuracy
 // (centre error / R) and iterations; a failed fit is SkipWithError. After the run a summary
@@ -11,14 +16,18 @@
 // --summary=FILE.md, written for the report.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "arcid/experiments/runner.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcid/generators/arcs.hpp"
@@ -97,40 +106,174 @@ void register_moments() {
   }
 }
 
+// The Monte Carlo runner's throughput on the fitter-comparison workload (60° arc, σ = 0.06,
+// N ∈ {20, 50, 100}, every registered 2D fitter on each trial), run with run_trials directly so
+// nothing is written to disk. fits/s counts method fits; wall time, since the work runs on
+// OpenMP threads the benchmark thread's CPU clock does not see.
+constexpr std::int64_t kMcTrials = 60;  // per scenario: 180 trials × methods fits per iteration
+constexpr int kMcUnitSize = 10;         // 18 work units, enough to balance 2 threads
+
+void register_mc() {
+  std::vector<int> thread_counts = {1, 2};
+  const int all = exp::resolve_threads(exp::RunConfig{});
+  if (all > 2) thread_counts.push_back(all);
+  for (const int threads : thread_counts) {
+    const std::string name = "mc/fitter-comparison/threads:" + std::to_string(threads);
+    benchmark::RegisterBenchmark(
+        name.c_str(),
+        [threads](benchmark::State& state) {
+          exp::Study study;
+          study.experiment = "bench-fitter-comparison";
+          std::vector<gen::Arc2Spec> arcs;
+          for (const int n : {20, 50, 100}) {
+            study.scenarios.push_back({"arc60_n" + std::to_string(n), n, 0.06, {}});
+            gen::Arc2Spec arc;
+            arc.start = 60.0 * kDeg;
+            arc.span = 60.0 * kDeg;
+            arc.n = n;
+            arcs.push_back(arc);
+          }
+          const std::span<const Circle2Method> methods = circle2_methods();
+          for (const Circle2Method& m : methods) study.methods.emplace_back(m.name);
+          exp::RunConfig cfg;
+          cfg.threads = threads;
+          cfg.progress = false;
+          cfg.unit_size = kMcUnitSize;
+          const auto trial = [&](int s, std::int64_t t, std::span<exp::TrialRecord> out) {
+            gen::Engine engine = gen::trial_engine(
+                cfg.seed, exp::scenario_id(study.scenarios[s].name), static_cast<std::uint64_t>(t));
+            const gen::Arc2Trial input = gen::make_arc2_trial(
+                arcs[static_cast<std::size_t>(s)], gen::NoiseModel::gaussian(0.06), engine);
+            for (std::size_t m = 0; m < out.size(); ++m) {
+              const Circle2Fit fit = methods[m].fit(input.points);
+              out[m].status = fit.summary.status;
+              out[m].iterations = fit.summary.iterations;
+              out[m].failed = !fit.summary.ok();
+              out[m].center_error = (fit.circle.center - input.truth.center).norm();
+            }
+          };
+          for (auto _ : state) {
+            std::vector<exp::TrialRecord> records = exp::run_trials(study, kMcTrials, cfg, trial);
+            benchmark::DoNotOptimize(records);
+          }
+          const double fits_per_iteration = static_cast<double>(kMcTrials) *
+                                            static_cast<double>(study.scenarios.size()) *
+                                            static_cast<double>(methods.size());
+          state.counters["fits_per_second"] =
+              benchmark::Counter(fits_per_iteration, benchmark::Counter::kIsIterationInvariantRate);
+          state.counters["fits_per_iteration"] = fits_per_iteration;
+          state.counters["threads"] = threads;
+        })
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+// Median iterations of every geometric fitter on the 60° arc (σ = 0.06, default Hyper start)
+// over seeded trials: the convergence goal is a statistic over inputs, not one input, so
+// it is computed here rather than read off the single-input benchmark counters.
+constexpr int kIterationTrials = 201;  // odd: the median is one trial's count
+
+std::string geometric_iteration_table() {
+  std::string out =
+      "\n| geometric fit (60° arc, σ = 0.06, Hyper start) | N | median iterations | max |\n"
+      "|---|---|---|---|\n";
+  char line[256];
+  for (const Circle2Method& m : circle2_methods()) {
+    if (m.family != MethodFamily::geometric) continue;
+    for (const int n : {20, 100, 1000}) {
+      std::vector<int> iterations;
+      for (int t = 0; t < kIterationTrials; ++t) {
+        gen::Arc2Spec spec;
+        spec.start = -30.0 * kDeg;
+        spec.span = 60.0 * kDeg;
+        spec.n = n;
+        gen::Engine engine =
+            gen::trial_engine(7, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(t));
+        const gen::Arc2Trial input =
+            gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(0.06), engine);
+        const Circle2Fit fit = m.fit(input.points);
+        if (fit.summary.ok()) iterations.push_back(fit.summary.iterations);
+      }
+      if (iterations.empty()) continue;
+      std::sort(iterations.begin(), iterations.end());
+      std::snprintf(line, sizeof line, "| %s | %d | %d | %d |\n", std::string(m.name).c_str(), n,
+                    iterations[iterations.size() / 2], iterations.back());
+      out += line;
+    }
+  }
+  return out;
+}
+
+struct McRate {
+  std::string name;
+  double fits_per_second;      // wall clock
+  double fits_per_cpu_second;  // process CPU time, all threads together
+};
+
 // Collects every run so the summary can relate each fit to the reference kernel. CPU time, not
 // wall time: on a shared, loaded machine wall time includes time the process was descheduled.
+// Benchmarks that set UseRealTime (the Monte Carlo runner) report their fits/s counter instead.
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (!r.error_occurred && r.run_type == Run::RT_Iteration) {
-        ns_[r.benchmark_name()] =
-            r.GetAdjustedCPUTime() * (r.time_unit == benchmark::kNanosecond    ? 1.0
-                                      : r.time_unit == benchmark::kMicrosecond ? 1e3
-                                      : r.time_unit == benchmark::kMillisecond ? 1e6
-                                                                               : 1e9);
+      if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
+      const double to_ns = r.time_unit == benchmark::kNanosecond    ? 1.0
+                           : r.time_unit == benchmark::kMicrosecond ? 1e3
+                           : r.time_unit == benchmark::kMillisecond ? 1e6
+                                                                    : 1e9;
+      if (const auto it = r.counters.find("fits_per_second"); it != r.counters.end()) {
+        const double fits = r.counters.at("fits_per_iteration").value;
+        mc_.push_back(
+            {r.benchmark_name(), it->second.value, fits / (r.GetAdjustedCPUTime() * to_ns * 1e-9)});
+        continue;
       }
+      ns_[r.benchmark_name()] = r.GetAdjustedCPUTime() * to_ns;
     }
     ConsoleReporter::ReportRuns(runs);
   }
   [[nodiscard]] const std::map<std::string, double>& ns() const { return ns_; }
+  [[nodiscard]] const std::vector<McRate>& mc() const { return mc_; }
 
  private:
   std::map<std::string, double> ns_;
+  std::vector<McRate> mc_;
 };
 
+// Per-fit timings; the last name component is N for every benchmark that has a moments/<N>
+// counterpart (the others get no ns/point or ratio).
 std::string summary_table(const std::map<std::string, double>& ns) {
   std::string out =
       "| benchmark | CPU time per fit (ns) | ns per point | × moments kernel "
       "|\n|---|---|---|---|\n";
   char line[256];
   for (const auto& [name, t] : ns) {
-    const auto last = name.rfind('/');
-    const std::string n = name.substr(last + 1);
-    const auto ref = ns.find("moments/" + n);
+    const std::string n = name.substr(name.rfind('/') + 1);
+    const bool sized = !n.empty() && n.find_first_not_of("0123456789") == std::string::npos;
+    const auto ref = sized ? ns.find("moments/" + n) : ns.end();
     const double ratio = ref == ns.end() ? std::nan("") : t / ref->second;
     std::snprintf(line, sizeof line, "| %s | %.1f | %.2f | %.2f |\n", name.c_str(), t,
-                  t / std::stod(n), ratio);
+                  sized ? t / std::stod(n) : std::nan(""), ratio);
+    out += line;
+  }
+  return out;
+}
+
+// Wall-clock speed-up over one thread, and parallel efficiency from process CPU time (which a
+// loaded machine does not distort: it shows the runner's own overhead, not the contention).
+std::string mc_table(const std::vector<McRate>& rates) {
+  if (rates.empty()) return "";
+  std::string out =
+      "\n| Monte Carlo runner | fits/s (wall) | × 1 thread (wall) | fits per CPU-second | "
+      "CPU efficiency vs 1 thread |\n|---|---|---|---|---|\n";
+  const McRate& one = rates.front();  // registered first: threads:1
+  char line[320];
+  for (const McRate& r : rates) {
+    std::snprintf(line, sizeof line, "| %s | %.0f | %.2f | %.0f | %.2f |\n", r.name.c_str(),
+                  r.fits_per_second, r.fits_per_second / one.fits_per_second, r.fits_per_cpu_second,
+                  r.fits_per_cpu_second / one.fits_per_cpu_second);
     out += line;
   }
   return out;
@@ -158,9 +301,11 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
   register_moments();
   register_circle2();
+  register_mc();
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const std::string table = summary_table(reporter.ns());
+  const std::string table =
+      summary_table(reporter.ns()) + mc_table(reporter.mc()) + geometric_iteration_table();
   std::fputs(table.c_str(), stdout);
   if (!summary_path.empty()) std::ofstream(summary_path) << table;
   benchmark::Shutdown();
