@@ -15,5 +15,14 @@ arcid_add_module(fitters
     src/circle2/lm.cpp
     src/circle2/trust_region.cpp
     src/circle2/landau.cpp
+    src/plane/plane_common.cpp
+    src/plane/svd.cpp
+    src/plane/lm.cpp
+    src/plane/tsvd_gn.cpp
+    src/circle3/constrained.cpp
+    src/circle3/projected.cpp
+    src/circle3/geometric3d.cpp
+    src/observability.cpp
+    src/axis.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS Ceres::ceres)

@@ -2,7 +2,7 @@ include(ArcidTesting)
 find_package(Boost 1.74 REQUIRED COMPONENTS random)
 find_package(Threads REQUIRED)
 
-add_library(arcid_test_support STATIC support/arcs.cpp)
+add_library(arcid_test_support STATIC support/arcs.cpp support/arcs3.cpp)
 target_include_directories(arcid_test_support PUBLIC support)
 target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest::gtest)
 arcid_set_warnings(arcid_test_support)
@@ -25,6 +25,13 @@ arcid_add_test(test_kinematics_robot
           kinematics/test_robot_design.cpp kinematics/test_robot_tuning.cpp
           kinematics/test_robot_trajectory.cpp
   LIBS arcid::kinematics Boost::random)
+arcid_add_test(test_fitters_fit3d
+  SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
+    fitters/test_observability.cpp
+  LIBS arcid::fitters)
+arcid_add_test(test_fitters_axis
+  SOURCES fitters/test_axis.cpp
+  LIBS arcid::fitters arcid::kinematics)
 
 add_subdirectory(apps)
 add_subdirectory(install)

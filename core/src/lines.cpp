@@ -35,16 +35,17 @@ CommonNormal common_normal(const Axis3& first, const Axis3& second, double paral
   cn.foot_first = first.point + s * u;
   cn.foot_second = second.point + t * v;
   cn.distance = std::abs(w.dot(cross)) / sin_angle;
-  cn.kind = cn.distance <= intersect_tolerance * scale ? LinePairKind::intersecting
-                                                       : LinePairKind::skew;
+  cn.kind =
+      cn.distance <= intersect_tolerance * scale ? LinePairKind::intersecting : LinePairKind::skew;
   return cn;
 }
 
-DhStep dh_from_lines(const DhFrame& frame, const Axis3& next_axis, double parallel_tolerance) {
+DhStep dh_from_lines(const DhFrame& frame, const Axis3& next_axis, double parallel_tolerance,
+                     double intersect_tolerance) {
   const Eigen::Vector3d z0 = frame.z.normalized();
   const Eigen::Vector3d z1 = next_axis.direction.normalized();
-  const CommonNormal cn =
-      common_normal(Axis3{frame.origin, z0}, Axis3{next_axis.point, z1}, parallel_tolerance);
+  const CommonNormal cn = common_normal(Axis3{frame.origin, z0}, Axis3{next_axis.point, z1},
+                                        parallel_tolerance, intersect_tolerance);
   DhStep step;
   step.kind = cn.kind;
   Eigen::Vector3d x1 = frame.x;

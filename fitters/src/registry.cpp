@@ -1,6 +1,8 @@
 #include "arcid/fitters/registry.hpp"
 
+#include <algorithm>
 #include <array>
+#include <string>
 
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/karimaki.hpp"
@@ -12,6 +14,12 @@
 #include "arcid/fitters/circle2/taubin.hpp"
 #include "arcid/fitters/circle2/thomas.hpp"
 #include "arcid/fitters/circle2/trust_region.hpp"
+#include "arcid/fitters/circle3/constrained.hpp"
+#include "arcid/fitters/circle3/geometric3d.hpp"
+#include "arcid/fitters/circle3/projected.hpp"
+#include "arcid/fitters/plane/lm.hpp"
+#include "arcid/fitters/plane/svd.hpp"
+#include "arcid/fitters/plane/tsvd_gn.hpp"
 
 namespace arcid {
 namespace {
@@ -63,6 +71,34 @@ const std::array kCircle2Methods{
                   kFullyInvariant},
 };
 
+template <auto Fit>
+PlaneFit plane_with_defaults(Points3 points) {
+  return Fit(points, {});
+}
+
+// The built-in plane fitters (one line each, like kCircle2Methods).
+const std::array kPlaneMethods{
+    PlaneMethod{"svd", MethodFamily::algebraic, 3,
+                "Shakarji 1998, J. Res. NIST 103:633, sec. 3.1; dissertation sec. 4.3 Step 1",
+                &plane_with_defaults<fit_plane_svd>},
+    PlaneMethod{"lm", MethodFamily::geometric, 3,
+                "Marquardt 1963; dissertation sec. 4.2 eqs. 7, 8, 10",
+                &plane_with_defaults<fit_plane_lm>},
+    PlaneMethod{"tsvd-gn", MethodFamily::geometric, 3,
+                "dissertation sec. 4.2 eq. 9 (truncated SVD); Hollerbach & Wampler 1996",
+                &plane_with_defaults<fit_plane_tsvd_gn>},
+};
+
+Circle3Fit constrained_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method*) {
+  return fit_circle3_constrained(points, {.plane_fit = plane_fit});
+}
+Circle3Fit projected_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method* circle2) {
+  return fit_circle3_projected(points, circle2->fit, {.plane_fit = plane_fit});
+}
+Circle3Fit geometric3d_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method*) {
+  return fit_circle3_geometric3d(points, {.plane_fit = plane_fit});
+}
+
 }  // namespace
 
 std::string_view to_string(MethodFamily family) {
@@ -81,6 +117,44 @@ std::span<const Circle2Method> circle2_methods() { return kCircle2Methods; }
 
 const Circle2Method* find_circle2_method(std::string_view name,
                                          std::span<const Circle2Method> methods) {
+  for (const auto& m : methods) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::span<const PlaneMethod> plane_methods() { return kPlaneMethods; }
+
+const PlaneMethod* find_plane_method(std::string_view name, std::span<const PlaneMethod> methods) {
+  for (const auto& m : methods) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> circle2) {
+  std::vector<Circle3Method> methods;
+  methods.push_back({"constrained", MethodFamily::iterative, 3,
+                     "dissertation sec. 4.2 Step 2, eq. 11 (sphere residuals, KKT)",
+                     &constrained_circle3});
+  for (const auto& m : circle2) {
+    methods.push_back({"projected:" + std::string(m.name), m.family, std::max(3, m.min_points),
+                       "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
+                       &projected_circle3, &m});
+  }
+  methods.push_back({"geometric3d", MethodFamily::geometric, 3,
+                     "orthogonal-distance ML circle in space (Ceres), from projected:hyper",
+                     &geometric3d_circle3});
+  return methods;
+}
+
+std::span<const Circle3Method> circle3_methods() {
+  static const std::vector<Circle3Method> methods = make_circle3_methods(circle2_methods());
+  return methods;
+}
+
+const Circle3Method* find_circle3_method(std::string_view name,
+                                         std::span<const Circle3Method> methods) {
   for (const auto& m : methods) {
     if (m.name == name) return &m;
   }

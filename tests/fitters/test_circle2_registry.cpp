@@ -57,8 +57,7 @@ void expect_failure(const Circle2Fit& fit, FitStatus status) {
 
 TEST_P(Circle2Methods, ExactFullCircle) {
   const Circle2 truth{{3.0, -2.0}, 5.0};
-  expect_circle(GetParam().fit(test::arc_points(truth, 0.3, 2 * pi * 19 / 20, 20)), truth,
-                kExact);
+  expect_circle(GetParam().fit(test::arc_points(truth, 0.3, 2 * pi * 19 / 20, 20)), truth, kExact);
 }
 
 TEST_P(Circle2Methods, Exact60DegreeArc) {
@@ -101,8 +100,7 @@ TEST_P(Circle2Methods, TranslationEquivariant) {
   const Eigen::Vector2d shift(123.0, -456.0);
   Circle2 expected = base.circle;
   expected.center += shift;
-  expect_same_circle(GetParam().fit(p.colwise() + shift), expected,
-                     kEquivariance * shift.norm());
+  expect_same_circle(GetParam().fit(p.colwise() + shift), expected, kEquivariance * shift.norm());
 }
 
 TEST_P(Circle2Methods, RotationEquivariant) {
@@ -152,8 +150,8 @@ TEST_P(Circle2Methods, DuplicatePointsStillDefineTheCircle) {
 }
 
 TEST_P(Circle2Methods, PointAtTheCentreIsNoCrash) {
-  Eigen::Matrix2Xd p = test::add_noise(test::arc_points(Circle2{{0, 0}, 1.0}, 0, 2 * pi, 12),
-                                       0.01, test::seed_for("centre"));
+  Eigen::Matrix2Xd p = test::add_noise(test::arc_points(Circle2{{0, 0}, 1.0}, 0, 2 * pi, 12), 0.01,
+                                       test::seed_for("centre"));
   p.col(0).setZero();
   const Circle2Fit fit = GetParam().fit(p);
   ASSERT_TRUE(fit.summary.output_written) << fit.summary.message;
@@ -185,7 +183,9 @@ TEST_P(Circle2Methods, TooFewPoints) {
 }
 
 TEST_P(Circle2Methods, NonFiniteInput) {
-  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
     Eigen::Matrix2Xd p = test::arc_points(Circle2{{0, 0}, 1}, 0, 3, 10);
     p(1, 4) = bad;
     expect_failure(GetParam().fit(p), FitStatus::non_finite_input);
@@ -211,7 +211,8 @@ TEST(Circle2Registry, NamesAreUniqueAndLookupWorks) {
   const auto methods = circle2_methods();
   for (std::size_t i = 0; i < methods.size(); ++i) {
     EXPECT_EQ(find_circle2_method(methods[i].name), &methods[i]);
-    for (std::size_t j = i + 1; j < methods.size(); ++j) EXPECT_NE(methods[i].name, methods[j].name);
+    for (std::size_t j = i + 1; j < methods.size(); ++j)
+      EXPECT_NE(methods[i].name, methods[j].name);
   }
   EXPECT_EQ(find_circle2_method("no-such-method"), nullptr);
 }

@@ -53,8 +53,8 @@ struct DhStep {
 // The D-H row from frame i (whose z is joint axis i) to the joint axis `next_axis` (its direction
 // sign is kept as z_{i+1}). Special cases: intersecting axes give a = 0 and x_{i+1} along
 // z_i × z_{i+1}; parallel axes take the common normal through frame i's origin (d = 0);
-// coincident axes keep x_{i+1} = x_i.
+// coincident axes keep x_{i+1} = x_i. The tolerances are those of common_normal.
 DhStep dh_from_lines(const DhFrame& frame, const Axis3& next_axis,
-                     double parallel_tolerance = 1e-12);
+                     double parallel_tolerance = 1e-12, double intersect_tolerance = 1e-12);
 
 }  // namespace arcid

@@ -21,6 +21,9 @@ struct Circle2Fit {
   FitSummary summary;
 };
 
+// A 2D circle fitter with its default options (the registry's Circle2Method::fit).
+using Circle2FitFn = Circle2Fit (*)(Points2 points);
+
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
 enum class Circle2Start { hyper, taubin, kasa, pratt };
 

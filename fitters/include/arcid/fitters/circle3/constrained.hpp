@@ -1,0 +1,22 @@
+#pragma once
+#include "arcid/fitters/circle3_fit.hpp"
+
+namespace arcid {
+
+struct ConstrainedCircle3Options {
+  PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
+  int max_iterations = 100;
+};
+
+// Sphere fit with the centre constrained to the fitted plane (dissertation §4.2 Step 2, eq. 11):
+// minimise Σ e_i², e_i = ‖p_i − c‖² − R², subject to h(c) = n·c − offset = 0, by Gauss–Newton
+// steps that each solve the KKT (Lagrange) system
+//   [ J_sᵀJ_s  J_hᵀ ] [δ]   [ −J_sᵀe ]
+//   [ J_h      0    ] [λ] = [ −h     ],   J_s rows [−2(p_i − c)ᵀ, −2R],  J_h = [nᵀ, 0]
+// (the seed's eq. 11 up to the sign of its right-hand side and of λ). Solved on centred, scaled
+// data, started from the centroid and the rms distance to it; a step that raises the cost is
+// halved (at most 20 times). The objective is algebraic (Kåsa-like in the plane), so the fit is
+// exact on exact data but biased under noise on short arcs. Needs 3 points.
+Circle3Fit fit_circle3_constrained(Points3 points, const ConstrainedCircle3Options& options = {});
+
+}  // namespace arcid

@@ -1,0 +1,25 @@
+#pragma once
+#include "arcid/fitters/circle3_fit.hpp"
+
+namespace arcid {
+
+struct Geometric3dOptions {
+  PlaneFitFn plane_fit = nullptr;  // plane of the starting fit; nullptr: fit_plane_svd
+  Circle2FitFn start = nullptr;    // 2D fit of the starting projected fit; nullptr: hyper
+  int max_iterations = 2000;
+};
+
+// The maximum-likelihood circle in space under i.i.d. isotropic Gaussian noise: minimise the sum
+// of squared orthogonal distances of the points to the circle,
+//   Σ_i dist(p_i, C)² = Σ_i h_i² + (ρ_i − R)²,   h_i = n·(p_i − c),  ρ_i = ‖p_i − c − h_i n‖,
+// over centre c, unit normal n and radius R (the 3D analogue of the geometric circle fit;
+// cf. Chernov, "Circular and Linear Regression", 2010, ch. 4, and the point–circle distance of
+// D. Eberly, "Distance to Circles in 3D", Geometric Tools 2017). None of the seed's methods
+// minimises this; it is the reference the others are judged by. Solved with Ceres
+// (Levenberg–Marquardt, dense QR) on centred, scaled data, with two residuals (h_i, ρ_i − R) per
+// point and analytic derivatives; n lives on ceres::SphereManifold<3> (2 tangent degrees of
+// freedom), so the over-parameterisation of a unit vector adds no gauge. Started from
+// projected:hyper (or `start`) on the chosen plane. Needs 3 points.
+Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& options = {});
+
+}  // namespace arcid

@@ -1,0 +1,71 @@
+// Shared prologue/epilogue of the 3D circle fitters (internal): validate → normalize → plane fit
+// → kernel → check the circle. Kernels get the raw points, the fitted plane (input frame) and
+// the normalization, and return the circle in the input frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "arcid/core/normalize.hpp"
+#include "arcid/core/points.hpp"
+#include "arcid/fitters/circle3_fit.hpp"
+#include "arcid/fitters/plane/svd.hpp"
+
+namespace arcid::detail {
+
+// As for the 2D fits (circle2/run_fit.hpp): beyond 1e12 times the data's spread the curvature
+// has fewer than four significant digits and the points are collinear in practice.
+inline constexpr double kMaxNormalizedRadius3 = 1e12;
+
+inline PlaneFit fit_plane_with(PlaneFitFn plane_fit, Points3 points) {
+  return plane_fit != nullptr ? plane_fit(points) : fit_plane_svd(points);
+}
+
+// The plane n·x = offset in normalized coordinates x̃ = (x − m)/s: n·x̃ = (offset − n·m)/s.
+inline Plane3 normalize_plane(const Plane3& plane, const Normalization3& norm) {
+  return {plane.normal, (plane.offset - plane.normal.dot(norm.centroid)) / norm.scale};
+}
+
+struct Circle3KernelInput {
+  Points3 points;
+  Plane3 plane;  // input frame
+  Normalization3 normalization;
+};
+
+template <typename Kernel>
+Circle3Fit run_circle3_fit(Points3 points, PlaneFitFn plane_fit, Kernel&& kernel) {
+  Circle3Fit out;
+  if (auto bad = check_points(points, 3)) {
+    out.summary = *bad;
+    return out;
+  }
+  const PlaneFit plane = fit_plane_with(plane_fit, points);
+  if (!plane.summary.output_written) {
+    out.summary = plane.summary;
+    return out;
+  }
+  const Circle3KernelInput input{points, plane.plane, compute_normalization<3>(points)};
+  Circle3Fit fit = kernel(input);
+  if (!fit.summary.output_written) {
+    out.summary = fit.summary;
+    return out;
+  }
+  const Circle3& c = fit.circle;
+  const double scale = input.normalization.scale;
+  if (!(c.center.allFinite() && c.normal.allFinite() && std::isfinite(c.radius) &&
+        c.radius > 0.0)) {
+    out.summary = fit_failure(FitStatus::numerical_failure, "the circle is not finite",
+                              fit.summary.iterations);
+    return out;
+  }
+  if (c.radius > kMaxNormalizedRadius3 * scale ||
+      (c.center - input.normalization.centroid).norm() > 2.0 * kMaxNormalizedRadius3 * scale) {
+    out.summary =
+        fit_failure(FitStatus::degenerate_input, "points are collinear: no finite circle fits them",
+                    fit.summary.iterations);
+    return out;
+  }
+  return fit;
+}
+
+}  // namespace arcid::detail

@@ -1,0 +1,26 @@
+#include <Eigen/Geometry>
+
+#include "run_plane_fit.hpp"
+
+namespace arcid::detail {
+
+Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points) {
+  const Eigen::Vector3d p0 = points.col(0);
+  Eigen::Index far = 0;
+  (points.colwise() - p0).colwise().squaredNorm().maxCoeff(&far);
+  const Eigen::Vector3d dir = (points.col(far) - p0).normalized();
+  Eigen::Index off = 0;
+  const Eigen::Matrix3Xd rel = points.colwise() - p0;
+  (rel - dir * (dir.transpose() * rel)).colwise().squaredNorm().maxCoeff(&off);
+  const Eigen::Vector3d n = dir.cross(points.col(off) - p0).normalized();
+  Eigen::Vector4d abcd;
+  abcd << n, -n.dot(p0);
+  return abcd;
+}
+
+Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd) {
+  return ((abcd.head<3>().transpose() * points).array() + abcd[3]).matrix().transpose() /
+         abcd.head<3>().norm();
+}
+
+}  // namespace arcid::detail

@@ -1,0 +1,80 @@
+// Shared prologue/epilogue of the plane fitters (internal): validate → normalize → reject
+// coincident/collinear input → kernel → map back. Kernels see centred data scaled to unit rms
+// spread and return the plane there as (A, B, C, D) with A x + B y + C z + D = 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+#include "arcid/core/normalize.hpp"
+#include "arcid/core/points.hpp"
+#include "arcid/fitters/plane_fit.hpp"
+
+namespace arcid::detail {
+
+// Points whose second singular value (of the centred, scaled data) is below this fraction of the
+// first lie on a line to within 1e-9 of their extent: the plane through them is then fixed only
+// up to a rotation about that line, and its normal would be rounding noise (an error of ~ε/1e-9
+// rad at best). Genuine arcs are far above: a 10° arc has σ₂/σ₁ ≈ 0.04.
+inline constexpr double kCollinearRatio = 1e-9;
+
+struct NormalizedCloud {
+  Eigen::Matrix3Xd points;  // (p − centroid)/scale
+  Eigen::Matrix3d left;     // left singular vectors of `points`, by descending singular value
+  Eigen::Vector3d singular_values;
+};
+
+struct PlaneKernelResult {
+  Eigen::Vector4d abcd = Eigen::Vector4d::Constant(kNaN);  // in normalized coordinates
+  FitSummary summary;
+  int jacobian_rank = 0;
+};
+
+// The plane through three well-spread data points: the first, the one farthest from it, and the
+// one farthest from the line through those two (a deterministic start for the iterative fits
+// that does not depend on the SVD solution). Non-degenerate whenever the cloud is not collinear.
+Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points);
+
+// The distances d_i of eq. 10 for (A, B, C, D) (any scale).
+Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd);
+
+template <typename Kernel>
+PlaneFit run_plane_fit(Points3 points, Kernel&& kernel) {
+  PlaneFit out;
+  if (auto bad = check_points(points, 3)) {
+    out.summary = *bad;
+    return out;
+  }
+  const Normalization3 norm = compute_normalization<3>(points);
+  if (points_coincide(norm.scale, points.cwiseAbs().maxCoeff())) {
+    out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
+    return out;
+  }
+  NormalizedCloud cloud;
+  cloud.points = norm.apply(points);
+  const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(cloud.points, Eigen::ComputeFullU);
+  cloud.left = svd.matrixU();
+  cloud.singular_values = svd.singularValues();
+  if (!(cloud.singular_values[1] > kCollinearRatio * cloud.singular_values[0])) {
+    out.summary = fit_failure(FitStatus::degenerate_input,
+                              "points are collinear: the plane through them is not unique");
+    return out;
+  }
+  const PlaneKernelResult k = kernel(cloud);
+  out.jacobian_rank = k.jacobian_rank;
+  const double g = k.abcd.head<3>().norm();
+  if (!k.summary.output_written || !k.abcd.allFinite() || !(g > 0.0)) {
+    out.summary = k.summary.output_written
+                      ? fit_failure(FitStatus::numerical_failure, "plane normal vanished",
+                                    k.summary.iterations)
+                      : k.summary;
+    return out;
+  }
+  // n·(x − m)/s = −D/g  ⇔  n·x = n·m − s·D/g.
+  const Eigen::Vector3d n = k.abcd.head<3>() / g;
+  out.plane = canonical_plane(n, n.dot(norm.centroid) - norm.scale * k.abcd[3] / g);
+  out.summary = k.summary;
+  return out;
+}
+
+}  // namespace arcid::detail
