@@ -7,6 +7,8 @@ add_executable(arcid
   process_group.cpp
   cmd_list.cpp
   cmd_fit2d.cpp
+  cmd_fit3d.cpp
+  cmd_identify.cpp
   cmd_ankle.cpp
   cmd_robot.cpp
   cmd_run.cpp

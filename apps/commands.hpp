@@ -10,6 +10,8 @@ namespace arcid::cli {
 
 void add_list_command(CLI::App& app, int& exit_code);
 void add_fit2d_command(CLI::App& app, int& exit_code);
+void add_fit3d_command(CLI::App& app, int& exit_code);
+void add_identify_command(CLI::App& app, int& exit_code);
 void add_ankle_command(CLI::App& app, int& exit_code);
 void add_robot_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);

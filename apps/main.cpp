@@ -13,6 +13,8 @@ int run(int argc, char** argv) {
   int exit_code = 0;
   arcid::cli::add_list_command(app, exit_code);
   arcid::cli::add_fit2d_command(app, exit_code);
+  arcid::cli::add_fit3d_command(app, exit_code);
+  arcid::cli::add_identify_command(app, exit_code);
   arcid::cli::add_ankle_command(app, exit_code);
   arcid::cli::add_robot_command(app, exit_code);
   arcid::cli::add_run_command(app, exit_code);

@@ -64,3 +64,50 @@ arcid_cli_test(robot_trajectory_too_fast ARGS robot trajectory --dp-frequency 3 
 arcid_cli_test(robot_tune_sole_landmarks
   ARGS robot tune --axes ${FIXTURES}/robot_axes_sole_landmarks.json --json --step-deg 2
   EXIT 0 STDOUT "\"status\": \"ok\".*\"d1_m\": 0\\.04500000.*\"d2_m\": 0\\.07999999")
+
+# fit3d and identify (3D plane and circle fits, two-axis identification).
+arcid_cli_test(list_3d ARGS list EXIT 0 STDOUT "tsvd-gn.*projected:hyper.*geometric3d")
+arcid_cli_test(list_json_3d ARGS list --json EXIT 0
+  STDOUT "\"plane\": \\[.*\"name\": \"svd\".*\"circle3\": \\[.*\"name\": \"constrained\"")
+arcid_cli_test(fit3d_exact_json
+  ARGS fit3d --plane svd --circle geometric3d --input ${FIXTURES}/exact_circle3.csv --json
+  EXIT 0 STDOUT "\"status\": \"ok\".*\"plane\": {[^}]*\"normal\".*\"offset\".*\"circle\": {[^}]*\"center\": \\[[^]]*(10\\.0|9\\.9999)[^]]*(20\\.0|19\\.9999)[^]]*(30\\.0|29\\.9999)[^]]*\\].*\"radius\": (5\\.0|4\\.99999999)[^}]*}.*\"observability\": {[^}]*\"singular_values\": \\[.*\"rank\": 6,[^}]*\"noise_amplification_index\"")
+arcid_cli_test(fit3d_plane_gauge_json
+  ARGS fit3d --plane tsvd-gn --circle projected:kasa --input ${FIXTURES}/exact_circle3.csv --json
+  EXIT 0 STDOUT "\"plane_observability\": {[^}]*\"rank\": 3,")
+arcid_cli_test(fit3d_constrained_stdin ARGS fit3d --plane lm --circle constrained --json
+  STDIN ${FIXTURES}/exact_circle3.csv EXIT 0 STDOUT "\"status\": \"ok\"")
+arcid_cli_test(fit3d_text ARGS fit3d --input ${FIXTURES}/exact_circle3.csv
+  EXIT 0 STDOUT "status +ok.*radius +(5|4\\.99999999)")
+arcid_cli_test(fit3d_collinear_status
+  ARGS fit3d --plane svd --circle geometric3d --input ${FIXTURES}/collinear3.csv --json
+  EXIT 1 STDOUT "\"status\": \"degenerate_input\"")
+arcid_cli_test(fit3d_too_few ARGS fit3d --circle projected:hyper --input ${FIXTURES}/two_points3.csv
+  EXIT 1 STDOUT "too_few_points")
+arcid_cli_test(fit3d_malformed_line ARGS fit3d --input ${FIXTURES}/malformed3.csv
+  EXIT 2 STDERR "malformed3\\.csv:4:")
+arcid_cli_test(fit3d_unknown_plane ARGS fit3d --plane nope --input ${FIXTURES}/exact_circle3.csv
+  EXIT 2 STDERR "unknown plane method")
+arcid_cli_test(fit3d_unknown_circle ARGS fit3d --circle projected:nope
+  --input ${FIXTURES}/exact_circle3.csv EXIT 2 STDERR "unknown 3D circle method")
+arcid_cli_test(identify_json
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --json
+  EXIT 0 STDOUT "\"status\": \"ok\".*\"axes\": {[^{]*\"uaj\": {[^}]*\"point\": \\[[^]]*\\],[^}]*\"direction\": \\[[^]]*\\][^}]*},[^{]*\"stj\": {[^}]*\"point\".*\"angle_deg\": (90\\.0|89\\.99999).*\"distance\": (12\\.0|11\\.99999).*\"rows\".*\"observability\"")
+arcid_cli_test(identify_methods_text
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --plane tsvd-gn
+  --circle constrained
+  EXIT 0 STDOUT "status +ok.*angle +(90|89\\.99999).*D-H UAJ->STJ")
+arcid_cli_test(identify_feeds_robot_tune_layout
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --json
+  EXIT 0 STDOUT "\"uaj\": {\n *\"point\": \\[\n *(-?0\\.0|-?[0-9.e-]+)")
+arcid_cli_test(identify_failed_arc
+  ARGS identify --dp ${FIXTURES}/collinear3.csv --ie ${FIXTURES}/ankle_ie.csv --json
+  EXIT 1 STDOUT "\"status\": \"degenerate_input\"")
+arcid_cli_test(identify_malformed
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/malformed3.csv
+  EXIT 2 STDERR "malformed3\\.csv:4:")
+arcid_cli_test(identify_missing_option ARGS identify --dp ${FIXTURES}/ankle_dp.csv
+  EXIT 2 STDERR "ie")
+arcid_cli_test(identify_bad_neutral
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 99
+  EXIT 2 STDERR "neutral-index")

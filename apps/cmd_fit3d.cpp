@@ -1,0 +1,99 @@
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "arcid/core/csv.hpp"
+#include "arcid/core/residuals.hpp"
+#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/observability.hpp"
+#include "arcid/fitters/registry.hpp"
+#include "commands.hpp"
+#include "fit3d_json.hpp"
+#include "json_io.hpp"
+
+namespace arcid::cli {
+
+void add_fit3d_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string plane = "svd";
+    std::string circle = "geometric3d";
+    std::string input = "-";
+    bool json = false;
+  };
+  static Args args;
+  auto* cmd = app.add_subcommand("fit3d", "Fit a plane and a circle to 3D points (CSV rows x,y,z)");
+  cmd->add_option("--plane", args.plane, "Plane method (see `arcid list`)")->capture_default_str();
+  cmd->add_option("--circle", args.circle, "3D circle method (see `arcid list`)")
+      ->capture_default_str();
+  cmd->add_option("--input", args.input, "CSV file, or - for standard input")
+      ->capture_default_str();
+  cmd->add_flag("--json", args.json, "Machine-readable output");
+  cmd->callback([&exit_code] {
+    const PlaneMethod* plane = find_plane_method(args.plane);
+    if (plane == nullptr) {
+      throw std::invalid_argument("unknown plane method '" + args.plane + "' (see `arcid list`)");
+    }
+    const Circle3Method* circle = find_circle3_method(args.circle);
+    if (circle == nullptr) {
+      throw std::invalid_argument("unknown 3D circle method '" + args.circle +
+                                  "' (see `arcid list`)");
+    }
+    const Eigen::Matrix3Xd points = read_points3(args.input);
+    const Circle3Fit fit = circle->fit(points, *plane);
+    const bool written = fit.summary.output_written;
+    const double rms_residual = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
+    const Axis3 axis = written ? axis_from_circle(fit.circle, points) : Axis3{};
+    // Identifiability of the result: the circle in space (6 parameters), and the seed's two
+    // steps (plane eq. 10 with its scale gauge; centre eq. 11).
+    const Observability circle_obs =
+        written ? analyze_jacobian(circle3_jacobian(points, fit.circle)) : Observability{};
+    const Observability plane_obs =
+        written ? analyze_jacobian(plane_jacobian(points, fit.plane)) : Observability{};
+    const Observability center_obs =
+        written ? analyze_jacobian(constrained_center_jacobian(points, fit.circle))
+                : Observability{};
+    if (args.json) {
+      const nlohmann::ordered_json out = {
+          {"plane_method", plane->name},
+          {"circle_method", circle->name},
+          {"status", to_string(fit.summary.status)},
+          {"message", fit.summary.message},
+          {"plane", {{"normal", to_json_array(fit.plane.normal)}, {"offset", fit.plane.offset}}},
+          {"circle",
+           {{"center", to_json_array(fit.circle.center)},
+            {"normal", to_json_array(fit.circle.normal)},
+            {"radius", fit.circle.radius}}},
+          {"axis",
+           {{"point", to_json_array(axis.point)}, {"direction", to_json_array(axis.direction)}}},
+          {"iterations", fit.summary.iterations},
+          {"rms_residual", rms_residual},
+          {"observability", observability_json(circle_obs, kCircle3JacobianName)},
+          {"plane_observability", observability_json(plane_obs, kPlaneJacobianName)},
+          {"center_observability", observability_json(center_obs, kCenterJacobianName)}};
+      std::cout << out.dump(2) << '\n';
+    } else {
+      std::cout.precision(12);
+      const auto v = [](const Eigen::Vector3d& x) {
+        std::ostringstream os;
+        os.precision(12);
+        os << x.x() << ", " << x.y() << ", " << x.z();
+        return os.str();
+      };
+      std::cout << "plane method   " << plane->name << "\ncircle method  " << circle->name
+                << "\nstatus         " << to_string(fit.summary.status) << " ("
+                << fit.summary.message << ")\nplane normal   " << v(fit.plane.normal)
+                << "\nplane offset   " << fit.plane.offset << "\ncentre         "
+                << v(fit.circle.center) << "\nradius         " << fit.circle.radius
+                << "\naxis direction " << v(axis.direction) << "\niterations     "
+                << fit.summary.iterations << "\nrms residual   " << rms_residual
+                << "\nobservability  rank " << circle_obs.rank << " of 6, O4 " << circle_obs.o4
+                << ", condition " << circle_obs.condition_number << " (plane step rank "
+                << plane_obs.rank << " of 4: the scale gauge)\n";
+    }
+    exit_code = fit.summary.ok() ? 0 : 1;
+  });
+}
+
+}  // namespace arcid::cli
