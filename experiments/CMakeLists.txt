@@ -17,6 +17,9 @@ arcid_add_module(experiments
     src/exp_noise_arc_sweep.cpp
     src/exp_ankle_workspace.cpp
     src/exp_robot_design.cpp
+    src/identification_study.cpp
+    src/exp_identification.cpp
+    src/exp_observability.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPS arcid::fitters arcid::generators arcid::kinematics nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -10,6 +10,9 @@ namespace {
 const std::array kExperiments{
     fitter_comparison_experiment(),
     noise_arc_sweep_experiment(),
+    identification_simulated_experiment(),
+    identification_experimental_experiment(),
+    observability_experiment(),
     ankle_workspace_experiment(),
     robot_design_experiment(),
 };

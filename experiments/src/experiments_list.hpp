@@ -9,5 +9,8 @@ Experiment fitter_comparison_experiment();
 Experiment noise_arc_sweep_experiment();
 Experiment ankle_workspace_experiment();
 Experiment robot_design_experiment();
+Experiment identification_simulated_experiment();
+Experiment identification_experimental_experiment();
+Experiment observability_experiment();
 
 }  // namespace arcid::exp

@@ -39,6 +39,8 @@ void render_noise_arc_sweep(const SectionContext& ctx);
 void render_ankle_workspace(const SectionContext& ctx);
 void render_robot_design(const SectionContext& ctx);
 void render_mpi_scaling(const SectionContext& ctx);
+void render_identification(const SectionContext& ctx);
+void render_observability(const SectionContext& ctx);
 void render_generic_study(const SectionContext& ctx);
 
 }  // namespace arcid::reports

@@ -5,6 +5,7 @@
 
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
+#include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
 #include "eigen_assert.hpp"
 
@@ -90,6 +91,34 @@ TEST(Kcr3, InPlaneBlockIsThe2DBoundAndTheRestDecouples) {
     }
     for (int j : {2, 3, 4}) EXPECT_NEAR(K3(in_plane[i], j), 0.0, 1e-15);
   }
+}
+
+TEST(Kcr3, MonteCarloOfTheMaximumLikelihoodFitAtSmallNoise) {
+  // geometric3d is the orthogonal-distance ML circle in space: efficient to first order, so at
+  // σ = 1e-4·R the mean of q = eᵀKCR⁻¹e over trials must be 6 (χ²₆). sd(χ²₆) = √12; 1500 trials
+  // give a standard error of 0.09, and ±0.45 is 5 of them (second-order terms are ~σ/R ≈ 1e-4).
+  const Circle3 truth{{10, -5, 3}, Eigen::Vector3d(0.3, -1, 2).normalized(), 2.0};
+  const Circle3Frame f = circle3_frame(truth);
+  const int n = 30;
+  Eigen::Matrix3Xd exact(3, n);
+  for (int i = 0; i < n; ++i) {
+    const double t = 0.2 + 2.6 * i / (n - 1);  // a 149° arc
+    exact.col(i) = truth.center + truth.radius * (std::cos(t) * f.e1 + std::sin(t) * f.e2);
+  }
+  const double sigma = 2e-4;
+  const auto K = kcr_circle3(truth, exact, sigma);
+  const PlaneMethod* plane = find_plane_method("svd");
+  const Circle3Method* ml = find_circle3_method("geometric3d");
+  ASSERT_NE(plane, nullptr);
+  ASSERT_NE(ml, nullptr);
+  const int trials = 1500;
+  double q_sum = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    const Circle3Fit fit = ml->fit(test::add_noise(exact, sigma, 5000 + t), *plane);
+    ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
+    q_sum += mahalanobis_squared<6>(circle3_error(truth, fit.circle), K);
+  }
+  EXPECT_NEAR(q_sum / trials, 6.0, 0.45);
 }
 
 TEST(Kcr3, ErrorVectorOfAKnownPerturbation) {

@@ -1,0 +1,132 @@
+#include "identification_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "arcid/experiments/kcr.hpp"
+#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/registry.hpp"
+
+namespace arcid::exp {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// One identification pipeline: a plane method and a circle method (DESIGN.md names).
+struct Pipeline {
+  std::string label;
+  const PlaneMethod* plane;
+  const Circle3Method* circle;
+};
+
+// The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
+// method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
+std::vector<Pipeline> pipelines(const MethodSet& methods) {
+  static const std::vector<Circle3Method> circle3 = make_circle3_methods(methods.circle2);
+  std::vector<Pipeline> out;
+  const PlaneMethod* svd = find_plane_method("svd");
+  for (const auto& c : circle3) {
+    if (c.circle2 != nullptr) out.push_back({"svd+" + c.name, svd, &c});
+  }
+  for (const char* plane : {"lm", "tsvd-gn"}) {
+    for (const auto& c : circle3) {
+      if (c.name == "constrained") {
+        out.push_back({std::string(plane) + "+constrained", find_plane_method(plane), &c});
+      }
+    }
+  }
+  for (const auto& c : circle3) {
+    if (c.name == "geometric3d") out.push_back({"svd+geometric3d", svd, &c});
+  }
+  return out;
+}
+
+double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double c = std::abs(a.normalized().dot(b.normalized()));
+  return std::atan2(a.normalized().cross(b.normalized()).norm(), c) * kRadToDeg;
+}
+
+double point_to_line(const Eigen::Vector3d& p, const Axis3& line) {
+  return line.direction.normalized().cross(Eigen::Vector3d(p - line.point)).norm();
+}
+
+// Extra metrics, in this order (see the study's extra_metrics).
+enum Extra { uaj_angle, uaj_distance, a_error, uaj_stj_angle_error, n_extra };
+
+void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double sigma,
+             TrialRecord& r) {
+  r.status = id.summary.status;
+  r.iterations = id.uaj.fit.summary.iterations + id.stj.fit.summary.iterations;
+  r.failed = !id.summary.ok() || !id.stj.axis.direction.allFinite() ||
+             !id.uaj.axis.direction.allFinite();
+  r.extra.assign(n_extra, TrialRecord::kNaNd);
+  if (r.failed) return;
+  const Circle3& est = id.stj.fit.circle;
+  r.center_error = (est.center - t.ie.truth.center).norm();
+  r.radius_error = est.radius - t.ie.truth.radius;
+  r.q = mahalanobis_squared<6>(circle3_error(t.ie.truth, est),
+                               kcr_circle3(t.ie.truth, t.ie.true_points, sigma));
+  r.axis_angle_deg = line_angle_deg(id.stj.axis.direction, t.true_stj.direction);
+  r.axis_distance = point_to_line(t.ie.truth.center, id.stj.axis);
+  r.extra[uaj_angle] = line_angle_deg(id.uaj.axis.direction, t.true_uaj.direction);
+  r.extra[uaj_distance] = point_to_line(t.dp.truth.center, id.uaj.axis);
+  r.extra[a_error] = std::abs(id.distance - std::abs(t.true_uaj_to_stj.a));
+  const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kRadToDeg;
+  r.extra[uaj_stj_angle_error] = std::abs(angle_as_lines - t.true_uaj_stj_angle_deg);
+}
+
+}  // namespace
+
+void run_identification_study(const std::string& experiment, const std::string& reproduces,
+                              const gen::AnkleProtocolSpec& protocol, const RunConfig& cfg,
+                              const MethodSet& methods, std::int64_t trials,
+                              const std::filesystem::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto chain = pipelines(methods);
+  const AnkleModel model;
+  Study study;
+  study.experiment = experiment;
+  study.reproduces = reproduces;
+  study.q_dof = 6;
+  study.axis_metrics = true;
+  study.extra_metrics = {"uaj_angle_deg", "uaj_distance", "a_error", "uaj_stj_angle_error_deg"};
+  const std::vector<double> sigmas{gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer};
+  for (const double sigma : sigmas) {
+    char name[64];
+    std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
+    study.scenarios.push_back({name, protocol.dp_count + protocol.ie_count, sigma,
+                               {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}});
+  }
+  for (const auto& p : chain) study.methods.push_back(p.label);
+  study.options = {
+      {"model", "Dul & Johnson-derived ankle model (KINEMATICS.md 1.2-1.4), right foot"},
+      {"marker", "P8 = P_f + (0, -140, 0) mm in foot coordinates [ASSUMP]"},
+      {"protocol",
+       {{"dp_points", protocol.dp_count},
+        {"dp_range_deg", {protocol.dp_range.min, protocol.dp_range.max}},
+        {"ie_points", protocol.ie_count},
+        {"ie_range_deg", {protocol.ie_range.min, protocol.ie_range.max}}}},
+      {"sigma_mm", sigmas},
+      {"sigma_note", "0.04: the seed's σ in model units (mm); 0.4 mm: a digitizer-realistic σ"},
+      {"metrics", "axis_* and center/radius/q refer to the STJ (IE arc); uaj_* to the UAJ; "
+                  "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
+  const auto records = run_trials(
+      study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
+        const double sigma = sigmas[static_cast<std::size_t>(s)];
+        gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(study.scenarios[s].name),
+                                               static_cast<std::uint64_t>(trial));
+        const gen::AnkleTrial t =
+            gen::make_ankle_trial(model, protocol, gen::NoiseModel::gaussian(sigma), engine);
+        for (std::size_t m = 0; m < out.size(); ++m) {
+          TwoAxisOptions options;
+          options.plane = chain[m].plane;
+          options.circle = chain[m].circle;
+          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, sigma, out[m]);
+        }
+      });
+  write_study(study, records, trials, cfg, dir,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace arcid::exp

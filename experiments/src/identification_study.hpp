@@ -1,0 +1,20 @@
+// Internal: the Monte Carlo study of ankle-axis identification shared by the simulated (Fig. 5)
+// and experimental (Fig. 6) protocols. Each trial draws the two arcs of the marker P8 (DP arc
+// about the UAJ, IE arc about the STJ) from the ankle model, every method identifies both axes
+// from the same points, and errors are measured against the model's axes and D-H parameters.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "arcid/experiments/experiment.hpp"
+#include "arcid/generators/ankle_protocol.hpp"
+
+namespace arcid::exp {
+
+void run_identification_study(const std::string& experiment, const std::string& reproduces,
+                              const gen::AnkleProtocolSpec& protocol, const RunConfig& cfg,
+                              const MethodSet& methods, std::int64_t trials,
+                              const std::filesystem::path& dir);
+
+}  // namespace arcid::exp
