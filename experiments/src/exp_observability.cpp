@@ -11,6 +11,7 @@
 #include "arcid/experiments/output.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/observability.hpp"
+#include "arcid/generators/ankle_protocol.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {
@@ -64,7 +65,10 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   for (const PoseSet& p : kPoseSets) study.scenarios.push_back({p.name, p.count, sigma, {}});
   study.options = {{"arc", "inversion/eversion arc of P8 about the STJ (UAJ at neutral)"},
                    {"sigma_mm", sigma},
-                   {"jacobians", "at the true plane/circle, column-scaled (eq. 8)"}};
+                   {"jacobians", "at the true plane/circle, unscaled: column scaling (eq. 8) "
+                                 "normalises each set by its own column norms, which would hide "
+                                 "the number of points; the same parameters keep unscaled "
+                                 "indices comparable across pose sets"}};
   const PlaneMethod* svd = find_plane_method("svd");
   const Circle3Method* methods[2] = {find_circle3_method("geometric3d"),
                                      find_circle3_method("projected:riemann")};
@@ -91,6 +95,8 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
         }
       });
   if (cfg.rank != 0) return;
+  ObservabilityOptions unscaled;
+  unscaled.column_scaling = false;
   CsvTable t({"pose_set", "jacobian", "points", "rank", "parameters", "smallest_singular_value",
               "condition_number", "o1", "o2", "o3", "o4", "o5"});
   for (const PoseSet& p : kPoseSets) {
@@ -100,11 +106,11 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
     const Circle3& c = exact.ie.truth;
     const Plane3 plane{c.normal, c.normal.dot(c.center)};
     add_indices(t, p.name, "plane", p.count,
-                analyze_jacobian(plane_jacobian(exact.ie.true_points, plane)));
+                analyze_jacobian(plane_jacobian(exact.ie.true_points, plane), unscaled));
     add_indices(t, p.name, "constrained_center", p.count,
-                analyze_jacobian(constrained_center_jacobian(exact.ie.true_points, c)));
+                analyze_jacobian(constrained_center_jacobian(exact.ie.true_points, c), unscaled));
     add_indices(t, p.name, "circle3", p.count,
-                analyze_jacobian(circle3_jacobian(exact.ie.true_points, c)));
+                analyze_jacobian(circle3_jacobian(exact.ie.true_points, c), unscaled));
   }
   write_file_atomic(dir / "observability.csv", t.text());
   write_study(study, records, trials, cfg, dir,

@@ -90,7 +90,7 @@ void render_observability(const SectionContext& ctx) {
   ctx.doc.table({"pose set", "Jacobian", "points", "rank", "O4 (seed's O)", "O1", "O2", "O3", "O5",
                  "median STJ angle err. (°), σ = 0.4 mm"},
                 rows,
-                "Observability of the identification Jacobians (column-scaled, at the true "
+                "Observability of the identification Jacobians (unscaled, at the true "
                 "circle) over pose sets of the IE arc, and the axis error they give.");
   // The seed's finding, checked: rank 3 of 4 for the plane fit, and the best O4 set.
   std::string best;
