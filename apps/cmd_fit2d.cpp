@@ -33,13 +33,11 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
     const double rms_residual =
         fit.summary.output_written ? rms(circle_residuals(points, fit.circle)) : kNaN;
     if (args.json) {
-      const nlohmann::ordered_json out = {{"method", method->name},
-                                  {"status", to_string(fit.summary.status)},
-                                  {"message", fit.summary.message},
-                                  {"center", to_json_array(fit.circle.center)},
-                                  {"radius", fit.circle.radius},
-                                  {"iterations", fit.summary.iterations},
-                                  {"rms_residual", rms_residual}};
+      const nlohmann::ordered_json out = {
+          {"method", method->name},         {"status", to_string(fit.summary.status)},
+          {"message", fit.summary.message}, {"center", to_json_array(fit.circle.center)},
+          {"radius", fit.circle.radius},    {"iterations", fit.summary.iterations},
+          {"rms_residual", rms_residual}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);

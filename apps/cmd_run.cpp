@@ -66,15 +66,14 @@ void run_one(const exp::Experiment& e, const exp::RunConfig& cfg, const exp::Met
   const auto start = std::chrono::steady_clock::now();
   // Only rank 0 speaks; other ranks of an MPI job work silently.
   std::ostream& log = cfg.rank == 0 ? std::cerr : null_stream();
-  log << "arcid: running " << e.name << " (" << exp::trials_for(e, cfg)
-            << " trials per cell, seed " << cfg.seed << ", " << exp::resolve_threads(cfg)
-            << " threads" << (cfg.ranks > 1 ? " x " + std::to_string(cfg.ranks) + " ranks" : "")
-            << ") -> " << dir << '\n';
+  log << "arcid: running " << e.name << " (" << exp::trials_for(e, cfg) << " trials per cell, seed "
+      << cfg.seed << ", " << exp::resolve_threads(cfg) << " threads"
+      << (cfg.ranks > 1 ? " x " + std::to_string(cfg.ranks) + " ranks" : "") << ") -> " << dir
+      << '\n';
   exp::install_stop_handler();
   e.run(cfg, methods, dir);
   log << "arcid: " << e.name << " done in " << std::fixed << std::setprecision(1)
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-            << " s\n";
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
 }
 
 void add_common(CLI::App* cmd, RunArgs& a) {
@@ -154,8 +153,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
   static std::string in = "out";
   static std::string out;
   auto* cmd = app.add_subcommand("report", "Render the report from experiment outputs");
-  cmd->add_option("--in", in, "Directory holding one folder per experiment")
-      ->capture_default_str();
+  cmd->add_option("--in", in, "Directory holding one folder per experiment")->capture_default_str();
   cmd->add_option("--out", out, "Report directory (default: IN/report)");
   cmd->callback([&exit_code] {
     const auto report = reports::write_report(in, out.empty() ? in + "/report" : out);

@@ -90,14 +90,14 @@ Eigen::MatrixXd read_points_csv(std::istream& in, int dims, const std::string& s
         seen_content = true;
         continue;
       }
-      throw CsvError(source_name, line_number,
-                     "expected " + std::to_string(dims) + " numeric fields, got '" +
-                         std::string(line) + "'");
+      throw CsvError(
+          source_name, line_number,
+          "expected " + std::to_string(dims) + " numeric fields, got '" + std::string(line) + "'");
     }
     if (static_cast<int>(row.size()) != dims) {
-      throw CsvError(source_name, line_number,
-                     "expected " + std::to_string(dims) + " fields, got " +
-                         std::to_string(row.size()));
+      throw CsvError(
+          source_name, line_number,
+          "expected " + std::to_string(dims) + " fields, got " + std::to_string(row.size()));
     }
     seen_content = true;
     values.insert(values.end(), row.begin(), row.end());

@@ -17,10 +17,15 @@ arcid::Circle2Fit fit_three_point(arcid::Points2 p) {
     return out;
   }
   const Eigen::Vector2d a = p.col(0), b = p.col(p.cols() / 2), c = p.col(p.cols() - 1);
-  const double d = 2.0 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+  const double d =
+      2.0 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
   const Eigen::Vector2d center(
-      (a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) + c.squaredNorm() * (a.y() - b.y())) / d,
-      (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) + c.squaredNorm() * (b.x() - a.x())) / d);
+      (a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) +
+       c.squaredNorm() * (a.y() - b.y())) /
+          d,
+      (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) +
+       c.squaredNorm() * (b.x() - a.x())) /
+          d);
   out.circle = {center, (a - center).norm()};
   out.summary = arcid::fit_success("circumcircle", 0, 0.0);
   return out;
@@ -31,8 +36,8 @@ arcid::Circle2Fit fit_three_point(arcid::Points2 p) {
 int main() {
   std::vector<arcid::Circle2Method> methods(arcid::circle2_methods().begin(),
                                             arcid::circle2_methods().end());
-  methods.push_back({"three-point", arcid::MethodFamily::algebraic, 3, "user example",
-                     &fit_three_point});
+  methods.push_back(
+      {"three-point", arcid::MethodFamily::algebraic, 3, "user example", &fit_three_point});
   Eigen::Matrix2Xd p(2, 9);
   for (int i = 0; i < 9; ++i) {
     const double t = 0.2 + 0.3 * i;
@@ -41,8 +46,8 @@ int main() {
   bool ok = true;
   for (const auto& m : methods) {
     const arcid::Circle2Fit fit = m.fit(p);
-    const double err = (fit.circle.center - Eigen::Vector2d(1.0, -3.0)).norm() +
-                       std::abs(fit.circle.radius - 2.0);
+    const double err =
+        (fit.circle.center - Eigen::Vector2d(1.0, -3.0)).norm() + std::abs(fit.circle.radius - 2.0);
     std::cout << m.name << ": " << arcid::to_string(fit.summary.status) << " error " << err << '\n';
     ok = ok && fit.summary.ok() && err < 1e-9;
   }

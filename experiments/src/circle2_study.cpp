@@ -82,8 +82,8 @@ void run_circle2_study(const std::string& experiment, const std::string& reprodu
   study.options = std::move(options);
   for (const auto& c : cells) study.scenarios.push_back(c.scenario);
   for (const auto& m : methods.circle2) study.methods.emplace_back(m.name);
-  const auto records = run_trials(
-      study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
+  const auto records =
+      run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
         const Circle2Cell& cell = cells[static_cast<std::size_t>(s)];
         gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(cell.scenario.name),
                                                static_cast<std::uint64_t>(trial));
@@ -99,8 +99,7 @@ void run_circle2_study(const std::string& experiment, const std::string& reprodu
   write_file_atomic(dir / "kcr.csv", kcr_csv(cells, cfg.seed));
   write_study(study, records, trials, cfg, dir, wall);
   if (timing_repetitions > 0) {
-    write_file_atomic(dir / "timing.csv",
-                      timing_csv(cells, methods, cfg.seed, timing_repetitions));
+    write_file_atomic(dir / "timing.csv", timing_csv(cells, methods, cfg.seed, timing_repetitions));
   }
 }
 

@@ -56,7 +56,8 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
 
   const AnkleModel model(nominal);
   const Eigen::Vector3d pf0 = model.p_f({0.0, 0.0});
-  CsvTable surface({"dp_deg", "ie_deg", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"});
+  CsvTable surface(
+      {"dp_deg", "ie_deg", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"});
   for (double dp = nominal.dp_range.min; dp <= nominal.dp_range.max + 1e-9; dp += 2.0) {
     for (double ie = nominal.ie_range.min; ie <= nominal.ie_range.max + 1e-9; ie += 2.0) {
       const Eigen::Vector3d p = table_coordinates(model.p_f({dp, ie}) - pf0);
@@ -71,8 +72,9 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
       {"options",
        {{"input_step_deg", options.input_step_deg},
         {"uncertainty_levels", options.uncertainty_levels},
-        {"uncertainty", "Isman & Inman ±1 SD: UAJ tilt ±4°, rotation ±7°; STJ elevation ±9°, "
-                        "deviation ±11° (the seed gives no intervals)"},
+        {"uncertainty",
+         "Isman & Inman ±1 SD: UAJ tilt ±4°, rotation ±7°; STJ elevation ±9°, "
+         "deviation ±11° (the seed gives no intervals)"},
         {"model", "Dul & Johnson-derived instance of KINEMATICS.md 1.2-1.4, right foot"}}}};
   write_manifest(dir, "ankle-workspace", "dissertation Tables 1-3 and Fig. 2", cfg, 0, details,
                  {"workspace.csv", "surface.csv"},
@@ -82,8 +84,11 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
 }  // namespace
 
 Experiment ankle_workspace_experiment() {
-  return {"ankle-workspace", "dissertation Tables 1-3 and Fig. 2",
-          "P_f position and foot orientation ranges, extended ranges, workspace surfaces", 0, 0,
+  return {"ankle-workspace",
+          "dissertation Tables 1-3 and Fig. 2",
+          "P_f position and foot orientation ranges, extended ranges, workspace surfaces",
+          0,
+          0,
           &run};
 }
 

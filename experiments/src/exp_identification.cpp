@@ -18,8 +18,8 @@ void run_simulated(const RunConfig& cfg, const MethodSet& methods,
                    const std::filesystem::path& dir) {
   const Experiment& self = *find_experiment("identification-simulated");
   run_identification_study("identification-simulated", std::string(self.reproduces),
-                           gen::AnkleProtocolSpec::simulated(), cfg, methods,
-                           trials_for(self, cfg), dir);
+                           gen::AnkleProtocolSpec::simulated(), cfg, methods, trials_for(self, cfg),
+                           dir);
 }
 
 void run_experimental(const RunConfig& cfg, const MethodSet& methods,
@@ -33,15 +33,20 @@ void run_experimental(const RunConfig& cfg, const MethodSet& methods,
 }  // namespace
 
 Experiment identification_simulated_experiment() {
-  return {"identification-simulated", "dissertation Fig. 5 (simulated identification)",
+  return {"identification-simulated",
+          "dissertation Fig. 5 (simulated identification)",
           "ankle protocol 66 DP + 41 IE points, σ 0.04 and 0.4 mm: linear vs nonlinear vs ML",
-          300, 20, &run_simulated};
+          300,
+          20,
+          &run_simulated};
 }
 
 Experiment identification_experimental_experiment() {
   return {"identification-experimental",
           "dissertation Fig. 6 (experimental protocol, simulated on the model)",
-          "13 DP + 12 IE positions, σ 0.04 and 0.4 mm: the gap between methods widens", 300, 20,
+          "13 DP + 12 IE positions, σ 0.04 and 0.4 mm: the gap between methods widens",
+          300,
+          20,
           &run_experimental};
 }
 

@@ -51,8 +51,12 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
 }  // namespace
 
 Experiment noise_arc_sweep_experiment() {
-  return {"noise-arc-sweep", "new: accuracy relative to KCR over σ/R × arc span × N",
-          "σ/R 1e-3..1e-1 × arc 10°..360° × N ∈ {20, 100}, every 2D fitter", 200, 20, &run};
+  return {"noise-arc-sweep",
+          "new: accuracy relative to KCR over σ/R × arc span × N",
+          "σ/R 1e-3..1e-1 × arc 10°..360° × N ∈ {20, 100}, every 2D fitter",
+          200,
+          20,
+          &run};
 }
 
 }  // namespace arcid::exp

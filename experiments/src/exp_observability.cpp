@@ -65,20 +65,21 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   for (const PoseSet& p : kPoseSets) study.scenarios.push_back({p.name, p.count, sigma, {}});
   study.options = {{"arc", "inversion/eversion arc of P8 about the STJ (UAJ at neutral)"},
                    {"sigma_mm", sigma},
-                   {"jacobians", "at the true plane/circle, unscaled: column scaling (eq. 8) "
-                                 "normalises each set by its own column norms, which would hide "
-                                 "the number of points; the same parameters keep unscaled "
-                                 "indices comparable across pose sets"}};
+                   {"jacobians",
+                    "at the true plane/circle, unscaled: column scaling (eq. 8) "
+                    "normalises each set by its own column norms, which would hide "
+                    "the number of points; the same parameters keep unscaled "
+                    "indices comparable across pose sets"}};
   const PlaneMethod* svd = find_plane_method("svd");
   const Circle3Method* methods[2] = {find_circle3_method("geometric3d"),
                                      find_circle3_method("projected:riemann")};
   const std::int64_t trials = trials_for(*find_experiment("observability"), cfg);
-  const auto records = run_trials(
-      study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
+  const auto records =
+      run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
         gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(study.scenarios[s].name),
                                                static_cast<std::uint64_t>(trial));
-        const gen::AnkleTrial t = gen::make_ankle_trial(
-            model, protocol_for(kPoseSets[s]), gen::NoiseModel::gaussian(sigma), engine);
+        const gen::AnkleTrial t = gen::make_ankle_trial(model, protocol_for(kPoseSets[s]),
+                                                        gen::NoiseModel::gaussian(sigma), engine);
         for (std::size_t m = 0; m < out.size(); ++m) {
           const AxisEstimate e = estimate_axis(t.ie.points, svd, methods[m]);
           TrialRecord& r = out[m];
@@ -88,7 +89,8 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
           if (r.failed) continue;
           const Eigen::Vector3d u = e.axis.direction.normalized();
           const Eigen::Vector3d v = t.true_stj.direction.normalized();
-          r.axis_angle_deg = std::atan2(u.cross(v).norm(), std::abs(u.dot(v))) * 180.0 / std::numbers::pi;
+          r.axis_angle_deg =
+              std::atan2(u.cross(v).norm(), std::abs(u.dot(v))) * 180.0 / std::numbers::pi;
           r.axis_distance = u.cross(Eigen::Vector3d(t.ie.truth.center - e.axis.point)).norm();
           r.center_error = (e.fit.circle.center - t.ie.truth.center).norm();
           r.radius_error = e.fit.circle.radius - t.ie.truth.radius;
@@ -120,9 +122,12 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
 }  // namespace
 
 Experiment observability_experiment() {
-  return {"observability", "dissertation sec. 4.3 pose-set selection by the observability index",
+  return {"observability",
+          "dissertation sec. 4.3 pose-set selection by the observability index",
           "O1-O5 of the plane and centre Jacobians over pose sets, and the axis error they give",
-          400, 30, &run};
+          400,
+          30,
+          &run};
 }
 
 }  // namespace arcid::exp

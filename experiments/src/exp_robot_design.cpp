@@ -67,10 +67,11 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
        {{"grid_step_deg", options.step_deg},
         {"d_settings", "D1, D2 ∈ {min, mean, max} of the seed's ranges"},
         {"stj_reading", "L (literal 23°/41° line-plane angles, KINEMATICS.md 2.1)"},
-        {"assumptions", "KINEMATICS.md 2.1 [A]: A_i on the platform plane, z0 = −y_b, "
-                        "z1 = −u_s, P_f under the ankle, heel point on the midline at sole level"},
-        {"trajectory", traj.ok() ? "default sine sweep (θdp 0.25 Hz, θie 0.5 Hz)"
-                                 : std::string(traj.message)}}}};
+        {"assumptions",
+         "KINEMATICS.md 2.1 [A]: A_i on the platform plane, z0 = −y_b, "
+         "z1 = −u_s, P_f under the ankle, heel point on the midline at sole level"},
+        {"trajectory",
+         traj.ok() ? "default sine sweep (θdp 0.25 Hz, θie 0.5 Hz)" : std::string(traj.message)}}}};
   write_manifest(dir, "robot-design", "dissertation sec. 3.3 design numbers", cfg, 0, details,
                  {"design.csv", "singularity.csv", "trajectory.csv"},
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -79,10 +80,13 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
 }  // namespace
 
 Experiment robot_design_experiment() {
-  return {"robot-design", "dissertation sec. 3.3 design numbers",
+  return {"robot-design",
+          "dissertation sec. 3.3 design numbers",
           "leg lengths, actuator force and speed bounds (seed and constrained modes), "
           "singularities, an exercise trajectory",
-          0, 0, &run};
+          0,
+          0,
+          &run};
 }
 
 }  // namespace arcid::exp

@@ -58,8 +58,8 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
              TrialRecord& r) {
   r.status = id.summary.status;
   r.iterations = id.uaj.fit.summary.iterations + id.stj.fit.summary.iterations;
-  r.failed = !id.summary.ok() || !id.stj.axis.direction.allFinite() ||
-             !id.uaj.axis.direction.allFinite();
+  r.failed =
+      !id.summary.ok() || !id.stj.axis.direction.allFinite() || !id.uaj.axis.direction.allFinite();
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
   const Circle3& est = id.stj.fit.circle;
@@ -95,8 +95,11 @@ void run_identification_study(const std::string& experiment, const std::string& 
   for (const double sigma : sigmas) {
     char name[64];
     std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
-    study.scenarios.push_back({name, protocol.dp_count + protocol.ie_count, sigma,
-                               {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}});
+    study.scenarios.push_back(
+        {name,
+         protocol.dp_count + protocol.ie_count,
+         sigma,
+         {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}});
   }
   for (const auto& p : chain) study.methods.push_back(p.label);
   study.options = {
@@ -109,10 +112,11 @@ void run_identification_study(const std::string& experiment, const std::string& 
         {"ie_range_deg", {protocol.ie_range.min, protocol.ie_range.max}}}},
       {"sigma_mm", sigmas},
       {"sigma_note", "0.04: the seed's σ in model units (mm); 0.4 mm: a digitizer-realistic σ"},
-      {"metrics", "axis_* and center/radius/q refer to the STJ (IE arc); uaj_* to the UAJ; "
-                  "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
-  const auto records = run_trials(
-      study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
+      {"metrics",
+       "axis_* and center/radius/q refer to the STJ (IE arc); uaj_* to the UAJ; "
+       "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
+  const auto records =
+      run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
         const double sigma = sigmas[static_cast<std::size_t>(s)];
         gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(study.scenarios[s].name),
                                                static_cast<std::uint64_t>(trial));

@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -144,7 +144,8 @@ std::string encode_unit(std::uint64_t fingerprint, std::span<const TrialRecord> 
     put(out, static_cast<int>(r.status));
     put(out, r.iterations);
     put(out, static_cast<int>(r.failed));
-    for (const double v : {r.center_error, r.radius_error, r.q, r.axis_angle_deg, r.axis_distance}) {
+    for (const double v :
+         {r.center_error, r.radius_error, r.q, r.axis_angle_deg, r.axis_distance}) {
       put(out, v);
     }
     put(out, static_cast<std::uint64_t>(r.extra.size()));
@@ -154,7 +155,8 @@ std::string encode_unit(std::uint64_t fingerprint, std::span<const TrialRecord> 
 }
 
 bool decode_unit(const std::string& in, std::uint64_t fingerprint, std::span<TrialRecord> records) {
-  if (in.size() < sizeof kUnitMagic || in.compare(0, sizeof kUnitMagic, kUnitMagic, sizeof kUnitMagic) != 0) {
+  if (in.size() < sizeof kUnitMagic ||
+      in.compare(0, sizeof kUnitMagic, kUnitMagic, sizeof kUnitMagic) != 0) {
     return false;
   }
   std::size_t pos = sizeof kUnitMagic;
@@ -248,8 +250,8 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
     const std::int64_t first = (unit % units_per_scenario) * unit_size;
     const std::span<TrialRecord> out = unit_records(unit);
     for (std::int64_t t = 0; t < static_cast<std::int64_t>(out.size()) / n_methods; ++t) {
-      const std::span<TrialRecord> slots = out.subspan(static_cast<std::size_t>(t * n_methods),
-                                                       static_cast<std::size_t>(n_methods));
+      const std::span<TrialRecord> slots =
+          out.subspan(static_cast<std::size_t>(t * n_methods), static_cast<std::size_t>(n_methods));
       for (std::int64_t m = 0; m < n_methods; ++m) {
         slots[static_cast<std::size_t>(m)].scenario = scenario;
         slots[static_cast<std::size_t>(m)].method = static_cast<int>(m);
@@ -285,12 +287,16 @@ void write_manifest(const std::filesystem::path& dir, const std::string& experim
                     const std::string& reproduces, const RunConfig& cfg, std::int64_t trials,
                     const nlohmann::ordered_json& details, const std::vector<std::string>& files,
                     double wall_seconds) {
-  nlohmann::ordered_json manifest = {
-      {"experiment", experiment},   {"reproduces", reproduces},
-      {"git_revision", git_revision()}, {"build_type", build_type()},
-      {"seed", cfg.seed},           {"trials", trials},
-      {"threads", resolve_threads(cfg)}, {"ranks", cfg.ranks},
-      {"unit_size", cfg.unit_size}, {"quick", cfg.quick}};
+  nlohmann::ordered_json manifest = {{"experiment", experiment},
+                                     {"reproduces", reproduces},
+                                     {"git_revision", git_revision()},
+                                     {"build_type", build_type()},
+                                     {"seed", cfg.seed},
+                                     {"trials", trials},
+                                     {"threads", resolve_threads(cfg)},
+                                     {"ranks", cfg.ranks},
+                                     {"unit_size", cfg.unit_size},
+                                     {"quick", cfg.quick}};
   for (const auto& [key, value] : details.items()) manifest[key] = value;
   manifest["wall_time_s"] = wall_seconds;
   manifest["files"] = files;
@@ -306,12 +312,11 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
       param_names.push_back(name);
     }
   }
-  for (const char* h : {"trials", "failures", "failure_rate", "mean_iterations",
-                        "median_center_error", "se_median_center_error", "p90_center_error",
-                        "rmse_center", "median_radius_error", "se_median_radius_error",
-                        "bias_radius", "se_bias_radius", "median_bias_radius", "q_dof",
-                        "q_mean_ratio", "se_q_mean_ratio", "q_median_ratio",
-                        "se_q_median_ratio"}) {
+  for (const char* h :
+       {"trials", "failures", "failure_rate", "mean_iterations", "median_center_error",
+        "se_median_center_error", "p90_center_error", "rmse_center", "median_radius_error",
+        "se_median_radius_error", "bias_radius", "se_bias_radius", "median_bias_radius", "q_dof",
+        "q_mean_ratio", "se_q_mean_ratio", "q_median_ratio", "se_q_median_ratio"}) {
     header.emplace_back(h);
   }
   if (study.axis_metrics) {
@@ -323,8 +328,10 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
   const double q_median = chi_squared_median(study.q_dof);
   for (const SummaryRow& r : rows) {
     const Scenario& s = study.scenarios[static_cast<std::size_t>(r.scenario)];
-    t.add(s.name).add(study.methods[static_cast<std::size_t>(r.method)]).add(s.n_points).add(
-        s.sigma);
+    t.add(s.name)
+        .add(study.methods[static_cast<std::size_t>(r.method)])
+        .add(s.n_points)
+        .add(s.sigma);
     for (std::size_t k = 0; k < param_names.size(); ++k) t.add(s.parameters[k].second);
     t.add(r.trials).add(r.failures).add(static_cast<double>(r.failures) / r.trials);
     t.add(r.mean_iterations);
@@ -348,9 +355,8 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
 void write_study(const Study& study, const std::vector<TrialRecord>& records, std::int64_t trials,
                  const RunConfig& cfg, const std::filesystem::path& dir, double wall_seconds) {
   if (cfg.rank != 0) return;
-  std::vector<std::string> header{"scenario", "method",       "trial",        "status",
-                                  "failed",   "iterations",   "center_error", "radius_error",
-                                  "q"};
+  std::vector<std::string> header{"scenario",   "method",       "trial",        "status", "failed",
+                                  "iterations", "center_error", "radius_error", "q"};
   if (study.axis_metrics) {
     header.emplace_back("axis_angle_deg");
     header.emplace_back("axis_distance");

@@ -16,12 +16,10 @@ bool render_figure(const std::filesystem::path& dir, const std::string& stem,
   std::ofstream(dir / (stem + ".dat")) << data;
   {
     std::ofstream gp(dir / (stem + ".gp"));
-    gp << "set terminal svg size " << width << "," << height
-       << " dynamic enhanced font 'sans,12'\n"
+    gp << "set terminal svg size " << width << "," << height << " dynamic enhanced font 'sans,12'\n"
        << "set output '" << stem << ".svg'\n"
        << body << "\n"
-       << "set terminal pngcairo size " << width << "," << height
-       << " enhanced font 'sans,10'\n"
+       << "set terminal pngcairo size " << width << "," << height << " enhanced font 'sans,10'\n"
        << "set output '" << stem << ".png'\n"
        << body << "\n";
   }

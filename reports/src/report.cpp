@@ -24,8 +24,8 @@ constexpr std::array kSections{
                     &render_fitter_comparison},
     SectionRenderer{"noise-arc-sweep", "2D circle fitters against the KCR bound",
                     &render_noise_arc_sweep},
-    SectionRenderer{"identification-simulated",
-                    "Ankle-axis identification on the model: Fig. 5", &render_identification},
+    SectionRenderer{"identification-simulated", "Ankle-axis identification on the model: Fig. 5",
+                    &render_identification},
     SectionRenderer{"identification-experimental",
                     "Ankle-axis identification with the experimental protocol: Fig. 6",
                     &render_identification},
@@ -92,13 +92,12 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
       if (s.experiment == name) renderer = &s;
     }
     doc.heading(2, renderer ? std::string(renderer->title) + " (" + name + ")" : name);
-    std::string provenance = "Reproduces: " + manifest.value("reproduces", std::string("—")) +
-                             ". Seed " + manifest["seed"].dump() + ", " +
-                             manifest["trials"].dump() + " trials per cell, " +
-                             manifest["threads"].dump() + " threads, " +
-                             manifest.value("build_type", std::string("?")) + " build, revision " +
-                             manifest.value("git_revision", std::string("?")) + ", wall time " +
-                             fmt(manifest.value("wall_time_s", 0.0)) + " s.";
+    std::string provenance =
+        "Reproduces: " + manifest.value("reproduces", std::string("—")) + ". Seed " +
+        manifest["seed"].dump() + ", " + manifest["trials"].dump() + " trials per cell, " +
+        manifest["threads"].dump() + " threads, " + manifest.value("build_type", std::string("?")) +
+        " build, revision " + manifest.value("git_revision", std::string("?")) + ", wall time " +
+        fmt(manifest.value("wall_time_s", 0.0)) + " s.";
     doc.paragraph(provenance);
     if (manifest.contains("options") && !manifest["options"].empty()) {
       doc.code("options used: " + manifest["options"].dump(1));

@@ -12,10 +12,12 @@ void render_ankle_workspace(const SectionContext& ctx) {
   const struct {
     const char* table;
     const char* caption;
-  } tables[] = {{"table1", "Table 1: coordinate ranges of P_f (mm, table axes X anterior, Y "
-                           "medial, Z up, relative to standing)."},
-                {"table2", "Table 2: orientation ranges (deg, R = Rz(γ)·Ry(β)·Rx(α), knee-frame "
-                           "labels)."},
+  } tables[] = {{"table1",
+                 "Table 1: coordinate ranges of P_f (mm, table axes X anterior, Y "
+                 "medial, Z up, relative to standing)."},
+                {"table2",
+                 "Table 2: orientation ranges (deg, R = Rz(γ)·Ry(β)·Rx(α), knee-frame "
+                 "labels)."},
                 {"table3", "Table 3: extended coordinate ranges under axis uncertainty (mm)."},
                 {"axis_angles", "Angles between axes (deg, as lines)."}};
   std::vector<std::string> notes;
@@ -26,17 +28,15 @@ void render_ankle_workspace(const SectionContext& ctx) {
       const double dmin = w.number(r, "min") - w.number(r, "seed_min");
       const double dmax = w.number(r, "max") - w.number(r, "seed_max");
       worst = std::max({worst, std::abs(dmin), std::abs(dmax)});
-      rows.push_back({w.at(r, "quantity"), fmt(w.number(r, "min"), 4), fmt(w.number(r, "seed_min"), 4),
-                      fmt(dmin, 2), fmt(w.number(r, "max"), 4), fmt(w.number(r, "seed_max"), 4),
-                      fmt(dmax, 2)});
+      rows.push_back({w.at(r, "quantity"), fmt(w.number(r, "min"), 4),
+                      fmt(w.number(r, "seed_min"), 4), fmt(dmin, 2), fmt(w.number(r, "max"), 4),
+                      fmt(w.number(r, "seed_max"), 4), fmt(dmax, 2)});
     }
-    ctx.doc.table({"quantity", "min", "seed min", "Δ", "max", "seed max", "Δ"}, rows,
-                  spec.caption);
-    notes.push_back(std::string(spec.table) + ": largest difference from the seed " +
-                    fmt(worst, 3) + " " + (std::string(spec.table) == "table1" ||
-                                                   std::string(spec.table) == "table3"
-                                               ? "mm"
-                                               : "deg"));
+    ctx.doc.table({"quantity", "min", "seed min", "Δ", "max", "seed max", "Δ"}, rows, spec.caption);
+    notes.push_back(
+        std::string(spec.table) + ": largest difference from the seed " + fmt(worst, 3) + " " +
+        (std::string(spec.table) == "table1" || std::string(spec.table) == "table3" ? "mm"
+                                                                                    : "deg"));
   }
   const Table s = Table::read(ctx.dir / "surface.csv");
   std::ostringstream data;
@@ -45,8 +45,7 @@ void render_ankle_workspace(const SectionContext& ctx) {
     if (!last_dp.empty() && s.at(r, "dp_deg") != last_dp) data << '\n';  // splot grid lines
     last_dp = s.at(r, "dp_deg");
     data << s.at(r, "x_mm") << ' ' << s.at(r, "y_mm") << ' ' << s.at(r, "z_mm") << ' '
-         << s.at(r, "roll_deg") << ' ' << s.at(r, "pitch_deg") << ' ' << s.at(r, "yaw_deg")
-         << '\n';
+         << s.at(r, "roll_deg") << ' ' << s.at(r, "pitch_deg") << ' ' << s.at(r, "yaw_deg") << '\n';
   }
   if (render_figure(ctx.figures, "ankle_workspace_position", data.str(),
                     "set xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)'\n"

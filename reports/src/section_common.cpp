@@ -53,17 +53,17 @@ bool boxplot_by_method(const SectionContext& ctx, const Table& trials, const std
   body << "set style fill solid 0.35 border -1\nset boxwidth 0.6\nset grid ytics\n"
        << "set xtics (" << tics.str() << ") rotate by -35\nset xrange [0.3:" << index + 0.7
        << "]\nset ylabel '" << ylabel << "'\nset key off\n"
-       << (log_scale ? "set logscale y\n" : "")
-       << "plot '" << stem << ".dat' using 1:3:2:6:5 with candlesticks whiskerbars lc rgb '#4477aa',"
+       << (log_scale ? "set logscale y\n" : "") << "plot '" << stem
+       << ".dat' using 1:3:2:6:5 with candlesticks whiskerbars lc rgb '#4477aa',"
        << " '' using 1:4:4:4:4 with candlesticks lw 2 lc rgb '#000000'\n";
   return render_figure(ctx.figures, stem, data.str(), body.str());
 }
 
 void render_summary_table(const SectionContext& ctx, const Table& summary,
                           const std::string& caption) {
-  std::vector<std::string> header{"scenario", "method", "failure rate", "median centre err.",
-                                  "median abs ΔR", "bias R", "mean q/dof", "median q/med χ²",
-                                  "mean iter."};
+  std::vector<std::string> header{"scenario",           "method",          "failure rate",
+                                  "median centre err.", "median abs ΔR",   "bias R",
+                                  "mean q/dof",         "median q/med χ²", "mean iter."};
   const bool axis = summary.has("median_axis_angle_deg");
   if (axis) {
     header.emplace_back("median axis angle (°)");

@@ -57,26 +57,24 @@ void render_fitter_comparison(const SectionContext& ctx) {
     std::vector<std::vector<std::string>> table;
     for (const auto r : rows) {
       const auto it = ns.find({scenario, summary.at(r, "method")});
-      table.push_back({summary.at(r, "method"),
-                       fmt_se(summary.number(r, "median_center_error"),
-                              summary.number(r, "se_median_center_error")),
-                       fmt_se(summary.number(r, "median_radius_error"),
-                              summary.number(r, "se_median_radius_error")),
-                       fmt_se(summary.number(r, "bias_radius"), summary.number(r, "se_bias_radius")),
-                       fmt_se(summary.number(r, "q_median_ratio"),
-                              summary.number(r, "se_q_median_ratio")),
-                       fmt(summary.number(r, "q_mean_ratio")),
-                       fmt(summary.number(r, "failure_rate")),
-                       fmt(summary.number(r, "mean_iterations")),
-                       it == ns.end() ? "—" : fmt(it->second / 1000.0)});
+      table.push_back(
+          {summary.at(r, "method"),
+           fmt_se(summary.number(r, "median_center_error"),
+                  summary.number(r, "se_median_center_error")),
+           fmt_se(summary.number(r, "median_radius_error"),
+                  summary.number(r, "se_median_radius_error")),
+           fmt_se(summary.number(r, "bias_radius"), summary.number(r, "se_bias_radius")),
+           fmt_se(summary.number(r, "q_median_ratio"), summary.number(r, "se_q_median_ratio")),
+           fmt(summary.number(r, "q_mean_ratio")), fmt(summary.number(r, "failure_rate")),
+           fmt(summary.number(r, "mean_iterations")),
+           it == ns.end() ? "—" : fmt(it->second / 1000.0)});
     }
     const std::string n = summary.at(rows.front(), "n_points");
-    ctx.doc.table({"method", "median centre distance", "median abs ΔR", "mean ΔR (bias)",
-                   "median q / 2.366", "mean q / 3", "failure rate", "mean iterations",
-                   "median time (µs)"},
-                  table,
-                  "N = " + n + " (" + summary.at(rows.front(), "trials") +
-                      " trials; ± one standard error).");
+    ctx.doc.table(
+        {"method", "median centre distance", "median abs ΔR", "mean ΔR (bias)", "median q / 2.366",
+         "mean q / 3", "failure rate", "mean iterations", "median time (µs)"},
+        table,
+        "N = " + n + " (" + summary.at(rows.front(), "trials") + " trials; ± one standard error).");
     const auto by_centre = ranking(summary, rows, "median_center_error");
     const auto by_q = ranking(summary, rows, "q_median_ratio");
     std::string finding = "N = " + n + ": smallest median centre distance " +

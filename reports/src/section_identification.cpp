@@ -31,20 +31,17 @@ void render_identification(const SectionContext& ctx) {
   for (const auto& scenario : s.distinct("scenario")) {
     std::vector<std::vector<std::string>> rows;
     for (const auto r : s.where("scenario", scenario)) {
-      rows.push_back({s.at(r, "method"), fmt(s.number(r, "failure_rate")),
-                      fmt_se(s.number(r, "median_axis_angle_deg"),
-                             s.number(r, "se_median_axis_angle_deg")),
-                      fmt_se(s.number(r, "median_axis_distance"),
-                             s.number(r, "se_median_axis_distance")),
-                      fmt_se(s.number(r, "median_uaj_angle_deg"),
-                             s.number(r, "se_median_uaj_angle_deg")),
-                      fmt_se(s.number(r, "median_a_error"), s.number(r, "se_median_a_error")),
-                      fmt(s.number(r, "median_uaj_stj_angle_error_deg")),
-                      fmt(s.number(r, "q_median_ratio"))});
+      rows.push_back(
+          {s.at(r, "method"), fmt(s.number(r, "failure_rate")),
+           fmt_se(s.number(r, "median_axis_angle_deg"), s.number(r, "se_median_axis_angle_deg")),
+           fmt_se(s.number(r, "median_axis_distance"), s.number(r, "se_median_axis_distance")),
+           fmt_se(s.number(r, "median_uaj_angle_deg"), s.number(r, "se_median_uaj_angle_deg")),
+           fmt_se(s.number(r, "median_a_error"), s.number(r, "se_median_a_error")),
+           fmt(s.number(r, "median_uaj_stj_angle_error_deg")), fmt(s.number(r, "q_median_ratio"))});
     }
     const auto first = s.where("scenario", scenario).front();
-    ctx.doc.table({"method", "failure rate", "STJ angle (°)", "STJ position (mm)",
-                   "UAJ angle (°)", "a error (mm)", "UAJ–STJ angle err. (°)", "median q / 5.348"},
+    ctx.doc.table({"method", "failure rate", "STJ angle (°)", "STJ position (mm)", "UAJ angle (°)",
+                   "a error (mm)", "UAJ–STJ angle err. (°)", "median q / 5.348"},
                   rows,
                   scenario + ": " + s.at(first, "dp_points") + " DP + " + s.at(first, "ie_points") +
                       " IE points, σ = " + s.at(first, "sigma") + " mm, " + s.at(first, "trials") +

@@ -84,7 +84,8 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
   std::map<std::string, double> kcr;
   if (std::filesystem::exists(ctx.dir / "kcr.csv")) {
     const Table k = Table::read(ctx.dir / "kcr.csv");
-    for (std::size_t r = 0; r < k.rows(); ++r) kcr[k.at(r, "scenario")] = k.number(r, "kcr_rms_center");
+    for (std::size_t r = 0; r < k.rows(); ++r)
+      kcr[k.at(r, "scenario")] = k.number(r, "kcr_rms_center");
   }
   const double n0 = *counts.begin();
   std::ostringstream data;
@@ -131,10 +132,9 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
         }
       }
     }
-    findings.push_back(m + ": breaks down in " + std::to_string(bad) + " of " +
-                       std::to_string(cells) + " cells" +
-                       (bad ? " (worst " + worst + ", median q / 2.366 = " + fmt(worst_q) + ")"
-                            : ""));
+    findings.push_back(
+        m + ": breaks down in " + std::to_string(bad) + " of " + std::to_string(cells) + " cells" +
+        (bad ? " (worst " + worst + ", median q / 2.366 = " + fmt(worst_q) + ")" : ""));
   }
   ctx.doc.heading(3, "Finding");
   ctx.doc.bullets(findings);

@@ -23,11 +23,13 @@ void render_robot_design(const SectionContext& ctx) {
     return std::nan("");
   };
   std::vector<std::string> findings;
-  findings.push_back("Seed mode (largest-eigenvalue bounds of M's rotational block): minimum "
-                     "actuator force " + fmt(value("seed", "min_actuator_force"), 4) +
-                     " N (seed 675 N) and speed " + fmt(value("seed", "min_actuator_speed"), 3) +
-                     " m/s (seed 2.1 m/s): the seed's numbers follow from max √λmax(C) = " +
-                     fmt(value("seed", "a_omega_max"), 4) + " m.");
+  findings.push_back(
+      "Seed mode (largest-eigenvalue bounds of M's rotational block): minimum "
+      "actuator force " +
+      fmt(value("seed", "min_actuator_force"), 4) + " N (seed 675 N) and speed " +
+      fmt(value("seed", "min_actuator_speed"), 3) +
+      " m/s (seed 2.1 m/s): the seed's numbers follow from max √λmax(C) = " +
+      fmt(value("seed", "a_omega_max"), 4) + " m.");
   findings.push_back("Leg lengths [" + fmt(value("geometry", "leg_length_min"), 3) + ", " +
                      fmt(value("geometry", "leg_length_max"), 3) +
                      "] m against the seed's [0.31, 0.56] m; the difference comes from the "
@@ -49,7 +51,8 @@ void render_robot_design(const SectionContext& ctx) {
   for (std::size_t r = 0; r < s.rows(); ++r) {
     srows.push_back({fmt(100 * s.number(r, "d1_m"), 3), fmt(100 * s.number(r, "d2_m"), 3),
                      s.at(r, "sign_change") == "1" ? "yes" : "no",
-                     fmt(s.number(r, "min_sigma_m"), 3), fmt(s.number(r, "crossing_theta_dp_deg"), 3)});
+                     fmt(s.number(r, "min_sigma_m"), 3),
+                     fmt(s.number(r, "crossing_theta_dp_deg"), 3)});
   }
   ctx.doc.table({"D1 (cm)", "D2 (cm)", "det J_q changes sign", "min σ(J_q) (m)",
                  "singular θdp at θie = 0 (°)"},

@@ -63,9 +63,7 @@ TEST(Csv, NonFiniteValuesParseAndAreLeftToTheFitter) {
   EXPECT_TRUE(std::isinf(m(0, 1)));
 }
 
-TEST(Csv, MissingFileIsAnError) {
-  EXPECT_THROW(read_points2("/nonexistent/points.csv"), CsvError);
-}
+TEST(Csv, MissingFileIsAnError) { EXPECT_THROW(read_points2("/nonexistent/points.csv"), CsvError); }
 
 }  // namespace
 }  // namespace arcid

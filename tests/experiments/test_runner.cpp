@@ -3,10 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <boost/random/mersenne_twister.hpp>
-#include <boost/random/normal_distribution.hpp>
 #include <algorithm>
 #include <atomic>
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -42,21 +42,23 @@ std::vector<TrialRecord> run_toy(const Study& study, int threads) {
   cfg.threads = threads;
   cfg.seed = 42;
   cfg.progress = false;
-  return run_trials(study, 200, cfg, [&](int scenario, std::int64_t trial, std::span<TrialRecord> out) {
-    boost::random::mt19937_64 engine(cfg.seed ^ (scenario_id(study.scenarios[scenario].name) +
-                                                 static_cast<std::uint64_t>(trial) * 0x9E3779B97F4A7C15ULL));
-    boost::random::normal_distribution<double> normal(0.0, study.scenarios[scenario].sigma);
-    for (auto& r : out) {
-      double acc = 0;
-      for (int k = 0; k < 50; ++k) acc += std::sin(normal(engine));
-      r.status = FitStatus::ok;
-      r.failed = r.method == 2 && trial % 7 == 0;
-      r.center_error = std::abs(acc);
-      r.radius_error = acc;
-      r.q = acc * acc;
-      r.extra = {acc / 3};
-    }
-  });
+  return run_trials(
+      study, 200, cfg, [&](int scenario, std::int64_t trial, std::span<TrialRecord> out) {
+        boost::random::mt19937_64 engine(
+            cfg.seed ^ (scenario_id(study.scenarios[scenario].name) +
+                        static_cast<std::uint64_t>(trial) * 0x9E3779B97F4A7C15ULL));
+        boost::random::normal_distribution<double> normal(0.0, study.scenarios[scenario].sigma);
+        for (auto& r : out) {
+          double acc = 0;
+          for (int k = 0; k < 50; ++k) acc += std::sin(normal(engine));
+          r.status = FitStatus::ok;
+          r.failed = r.method == 2 && trial % 7 == 0;
+          r.center_error = std::abs(acc);
+          r.radius_error = acc;
+          r.q = acc * acc;
+          r.extra = {acc / 3};
+        }
+      });
 }
 
 TEST(Runner, ResultsAreIdenticalForAnyThreadCount) {
@@ -89,8 +91,8 @@ TEST(Runner, StopAndResumeLoseNoTrialAndCountNoneTwice) {
   const auto fn = [&](int scenario, std::int64_t trial, std::span<TrialRecord> out) {
     if (++calls == 150 && interrupt) request_stop();  // a SIGINT in the middle of the run
     for (auto& r : out) {
-      const auto& ref = reference[static_cast<std::size_t>(
-          (scenario * 200 + trial) * 3 + r.method)];
+      const auto& ref =
+          reference[static_cast<std::size_t>((scenario * 200 + trial) * 3 + r.method)];
       r.status = ref.status;
       r.failed = ref.failed;
       r.center_error = ref.center_error;

@@ -37,8 +37,9 @@ TEST(Stats, MedianStandardErrorOfUniformGrid) {
   std::vector<double> v;
   for (int i = 0; i <= 100; ++i) v.push_back(i);
   const SampleStats s = describe(v);
-  EXPECT_NEAR(s.se_median, 0.5 * (quantile_sorted(v, 0.5 + 0.5 * std::sqrt(101.0) / 101.0) -
-                                  quantile_sorted(v, 0.5 - 0.5 * std::sqrt(101.0) / 101.0)),
+  EXPECT_NEAR(s.se_median,
+              0.5 * (quantile_sorted(v, 0.5 + 0.5 * std::sqrt(101.0) / 101.0) -
+                     quantile_sorted(v, 0.5 - 0.5 * std::sqrt(101.0) / 101.0)),
               1e-12);
   EXPECT_NEAR(s.se_median, 4.975, 0.01);
 }

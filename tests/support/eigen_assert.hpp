@@ -1,8 +1,8 @@
 // Matrix assertions that print both sides and their difference (cf. manif's gtest_eigen_utils).
 #pragma once
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 #include <sstream>
 
 namespace arcid::test {

@@ -44,9 +44,9 @@ Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& ker
     return out;
   }
   if (!plausible_normalized_circle(fit.circle)) {
-    out.summary = fit_failure(FitStatus::degenerate_input,
-                              "points are collinear: no finite circle fits them",
-                              fit.summary.iterations);
+    out.summary =
+        fit_failure(FitStatus::degenerate_input, "points are collinear: no finite circle fits them",
+                    fit.summary.iterations);
     return out;
   }
   out.circle = denormalize(fit.circle, norm);

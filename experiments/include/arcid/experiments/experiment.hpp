@@ -22,10 +22,10 @@ struct MethodSet {
 
 struct Experiment {
   std::string_view name;
-  std::string_view reproduces;   // the dissertation's table/figure, or what is new
+  std::string_view reproduces;  // the dissertation's table/figure, or what is new
   std::string_view description;
-  std::int64_t default_trials;   // per scenario, sized for `arcid reproduce` (~10 min in all)
-  std::int64_t quick_trials;     // for `arcid reproduce --quick` (~1 min in all)
+  std::int64_t default_trials;  // per scenario, sized for `arcid reproduce` (~10 min in all)
+  std::int64_t quick_trials;    // for `arcid reproduce --quick` (~1 min in all)
   void (*run)(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir);
 };
 

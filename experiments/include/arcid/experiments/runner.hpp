@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <stdexcept>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,8 +32,8 @@ struct RunConfig {
   std::uint64_t seed = 1;
   int threads = 0;  // 0 = all cores
   std::filesystem::path out = "out";
-  bool quick = false;     // the experiment's smoke-test size (arcid reproduce --quick)
-  bool progress = true;   // progress bar on stderr when it is a terminal
+  bool quick = false;       // the experiment's smoke-test size (arcid reproduce --quick)
+  bool progress = true;     // progress bar on stderr when it is a terminal
   bool checkpoint = false;  // write finished work units to <out>/.units/
   bool resume = false;      // reuse valid unit files from an earlier, interrupted run
   int unit_size = 50;       // trials per work unit
@@ -64,7 +64,7 @@ struct Study {
   int q_dof = 3;              // 3: circle in the plane (a, b, R); 6: circle in space
   bool axis_metrics = false;  // write axis angle/distance columns
   nlohmann::ordered_json options = nlohmann::ordered_json::object();  // documented choices used
-  std::string reproduces;     // the dissertation's table/figure, or "" for new studies
+  std::string reproduces;  // the dissertation's table/figure, or "" for new studies
 };
 
 // Fills `out` (one record per method, pre-sized) for one trial of one scenario.

@@ -10,7 +10,7 @@ namespace arcid::reports {
 struct ReportFiles {
   std::filesystem::path html;
   std::filesystem::path markdown;
-  int sections = 0;  // experiments found and rendered
+  int sections = 0;      // experiments found and rendered
   bool figures = false;  // false when gnuplot is not available (the text says so)
 };
 
