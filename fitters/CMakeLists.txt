@@ -15,6 +15,7 @@ arcid_add_module(fitters
     src/circle2/lm.cpp
     src/circle2/trust_region.cpp
     src/circle2/landau.cpp
+    src/circle2/chernov_lesort.cpp
     src/plane/plane_common.cpp
     src/plane/svd.cpp
     src/plane/lm.cpp

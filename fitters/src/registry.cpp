@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 
+#include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/karimaki.hpp"
 #include "arcid/fitters/circle2/kasa.hpp"
@@ -63,6 +64,9 @@ const std::array kCircle2Methods{
     Circle2Method{"trust-region", MethodFamily::geometric, 3,
                   "More 1978, LNM 630:105 (trust region via Ceres, residual r_i - R)",
                   &with_defaults<fit_circle_trust_region>, kFullyInvariant, kGeometricMinimum},
+    Circle2Method{"chernov-lesort", MethodFamily::geometric, 3,
+                  "Chernov & Lesort 2005, JMIV 23:239, sec. 3 (LM in A, D, theta; exact distance)",
+                  &with_defaults<fit_circle_chernov_lesort>, kFullyInvariant, kGeometricMinimum},
     Circle2Method{"thomas", MethodFamily::algebraic, 3,
                   "Thomas & Chan 1989, CVGIP 45:362 (power sums, centred)",
                   &with_defaults<fit_circle_thomas>, kFullyInvariant},
