@@ -32,10 +32,11 @@ double geometric_cost(const Eigen::Matrix2Xd& p, const Circle2& c) {
 // rounding.
 constexpr double kQuoted = 0.05;
 
-// From the Kasa start (far above the points) it still ends at a line-like circle: see issue 9.
-TEST(Circle2WExample, ChernovLesortFindsTheOptimumBelowThePoints) {
+// Every start, including Kåsa's small circle (centre (0, 0.35), R = 6.46), whose descent ends at
+// a symmetric saddle worse than the best line and is restarted from that line.
+TEST(Circle2WExample, ChernovLesortFindsTheOptimumBelowThePointsFromEveryStart) {
   for (const Circle2Start start :
-       {Circle2Start::hyper, Circle2Start::taubin, Circle2Start::pratt}) {
+       {Circle2Start::hyper, Circle2Start::taubin, Circle2Start::kasa, Circle2Start::pratt}) {
     SCOPED_TRACE(static_cast<int>(start));
     const Circle2Fit fit = fit_circle_chernov_lesort(w_example(), {.start = start});
     ASSERT_EQ(fit.summary.status, FitStatus::ok) << fit.summary.message;

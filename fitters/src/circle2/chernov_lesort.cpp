@@ -79,6 +79,52 @@ DistancePass distance_pass(Points2 points, const Normalization2& normalization,
   return pass;
 }
 
+// λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F
+// in floating point: the iterate is a minimum to rounding (as in lm).
+constexpr double kMaxLambda = 1e16;
+// λ below ε² of JᵀJ/n's O(1) entries is no damping at all in floating point. The floor keeps a
+// run of accepted steps (×0.004 each) from underflowing λ to 0, where the ×10 retries after a
+// rejected step would never end.
+constexpr double kMinLambda = 1e-20;
+
+enum class Stop { gradient, no_descent, iteration_cap };
+
+// Levenberg–Marquardt on (A, D, ϑ) from q until the shared gradient rule holds, no step lowers F,
+// or `iterations` reaches the cap. Updates q, pass and iterations in place.
+Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& options,
+             AlgebraicCircle& q, DistancePass& pass, int& iterations) {
+  // The shared stopping rule is stated in (a, b, R); at A → 0 that circle is not finite, and
+  // the iteration continues (it cannot stop at a line unless no step decreases F).
+  const auto converged = [&] {
+    const Eigen::Vector3d abR = to_abR(q);
+    if (detail::runaway_circle(abR)) return false;
+    const detail::GeometricPass g = detail::geometric_pass(p, norm, abR);
+    return detail::gradient_converged(g.jtg, abR[2], options.gradient_tolerance);
+  };
+  double lambda = options.initial_lambda;
+  while (!converged()) {
+    if (iterations >= options.max_iterations) return Stop::iteration_cap;
+    ++iterations;
+    bool accepted = false;
+    for (; lambda <= kMaxLambda && !accepted; lambda *= 10.0) {
+      Eigen::Matrix3d M = pass.jtj;
+      M.diagonal().array() += lambda;
+      const Eigen::Vector3d step = M.llt().solve(-pass.jtd);
+      const AlgebraicCircle trial{q.A + step[0], q.D + step[1], q.angle + step[2]};
+      if (!trial.admissible()) continue;
+      const DistancePass trial_pass = distance_pass(p, norm, trial);
+      if (trial_pass.cost < pass.cost) {
+        q = trial;
+        pass = trial_pass;
+        accepted = true;
+      }
+    }
+    if (!accepted) return Stop::no_descent;
+    lambda = std::max(lambda * 0.004, kMinLambda);  // undo the loop's last ×10, then ×0.04
+  }
+  return Stop::gradient;
+}
+
 }  // namespace
 
 Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options) {
@@ -87,57 +133,46 @@ Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions&
     if (!fit.summary.output_written) return fit;
     AlgebraicCircle q = from_circle(fit.circle);
     DistancePass pass = distance_pass(p, norm, q);
-    // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F
-    // in floating point: the iterate is a minimum to rounding (as in lm).
-    constexpr double kMaxLambda = 1e16;
-    double lambda = options.initial_lambda;
     int iterations = 0;
-    const auto result = [&](std::string_view message, FitStatus status) {
-      const Eigen::Vector3d abR = to_abR(q);
-      if (detail::runaway_circle(abR) || detail::no_better_than_line(p, norm, pass.cost)) {
-        fit.summary = fit_failure(FitStatus::degenerate_input,
-                                  "no finite circle: the best fit is, or is no better than, a line",
-                                  iterations);
-        return fit;
+    Stop stop = descend(p, norm, options, q, pass, iterations);
+    // A descent can end at a stationary point that fits worse than the best straight line: a
+    // local minimum, or (symmetric data from a symmetric start, e.g. the W example from Kåsa's
+    // small circle) a saddle the iterates cannot leave because the symmetry holds them on it.
+    // Lines are interior points here, so the TLS line (A = 0, D = 0 through the centroid) is a
+    // start like any other: from it the first steps bend towards whichever side fits better,
+    // and the descent ends at a circle better than every line or at the line itself.
+    const detail::TlsLine line = detail::best_line(p, norm);
+    if (stop != Stop::iteration_cap && !(pass.cost < line.cost)) {
+      AlgebraicCircle from_line{0.0, 0.0, std::atan2(line.normal.y(), line.normal.x())};
+      DistancePass line_pass = distance_pass(p, norm, from_line);
+      stop = descend(p, norm, options, from_line, line_pass, iterations);
+      if (line_pass.cost < pass.cost) {
+        q = from_line;
+        pass = line_pass;
       }
-      fit.circle = {abR.head<2>(), abR[2]};
-      fit.summary = fit_success(message, iterations, pass.cost, status);
-      return fit;
-    };
-    // The shared stopping rule is stated in (a, b, R); at A → 0 that circle is not finite, and
-    // the iteration continues (it cannot stop at a line unless no step decreases F).
-    const auto converged = [&] {
-      const Eigen::Vector3d abR = to_abR(q);
-      if (detail::runaway_circle(abR)) return false;
-      const detail::GeometricPass g = detail::geometric_pass(p, norm, abR);
-      return detail::gradient_converged(g.jtg, abR[2], options.gradient_tolerance);
-    };
-    while (!converged()) {
-      if (iterations == options.max_iterations) {
-        return result("iteration cap reached", FitStatus::max_iterations);
-      }
-      ++iterations;
-      bool accepted = false;
-      for (; lambda <= kMaxLambda && !accepted; lambda *= 10.0) {
-        Eigen::Matrix3d M = pass.jtj;
-        M.diagonal().array() += lambda;
-        const Eigen::Vector3d step = M.llt().solve(-pass.jtd);
-        const AlgebraicCircle trial{q.A + step[0], q.D + step[1], q.angle + step[2]};
-        if (!trial.admissible()) continue;
-        const DistancePass trial_pass = distance_pass(p, norm, trial);
-        if (trial_pass.cost < pass.cost) {
-          q = trial;
-          pass = trial_pass;
-          accepted = true;
-        }
-      }
-      if (!accepted)
-        return result("converged (no step decreases F in floating point)", FitStatus::ok);
-      // Undo the loop's last ×10, then ×0.04; floored so that a run of accepted steps cannot
-      // underflow λ to 0, where the ×10 retry loop would never end.
-      lambda = std::max(lambda * 0.004, 1e-300);
     }
-    return result("converged (gradient)", FitStatus::ok);
+    const Eigen::Vector3d abR = to_abR(q);
+    if (detail::runaway_circle(abR) || !(pass.cost < line.cost)) {
+      fit.summary = fit_failure(FitStatus::degenerate_input,
+                                "no finite circle: the best fit is, or is no better than, a line",
+                                iterations);
+      return fit;
+    }
+    fit.circle = {abR.head<2>(), abR[2]};
+    switch (stop) {
+      case Stop::gradient:
+        fit.summary = fit_success("converged (gradient)", iterations, pass.cost);
+        break;
+      case Stop::no_descent:
+        fit.summary =
+            fit_success("converged (no step decreases F in floating point)", iterations, pass.cost);
+        break;
+      case Stop::iteration_cap:
+        fit.summary =
+            fit_success("iteration cap reached", iterations, pass.cost, FitStatus::max_iterations);
+        break;
+    }
+    return fit;
   });
 }
 

@@ -44,7 +44,7 @@ bool runaway_circle(const Eigen::Vector3d& abR) {
   return !plausible_normalized_circle(Circle2{abR.head<2>(), abR[2]});
 }
 
-bool no_better_than_line(Points2 points, const Normalization2& normalization, double cost) {
+TlsLine best_line(Points2 points, const Normalization2& normalization) {
   const CircleMoments m = compute_circle_moments(points, normalization);
   // Smallest eigenvalue of the 2×2 scatter [[Muu, Muv], [Muv, Mvv]] (mean squared distance to
   // the TLS line), as det/λ_max to avoid cancelling the large eigenvalue against the trace.
@@ -52,7 +52,19 @@ bool no_better_than_line(Points2 points, const Normalization2& normalization, do
   const double lambda_max =
       half_trace + std::sqrt(0.25 * (m.Muu - m.Mvv) * (m.Muu - m.Mvv) + m.Muv * m.Muv);
   const double lambda_min = (m.Muu * m.Mvv - m.Muv * m.Muv) / lambda_max;
-  return !(cost < static_cast<double>(m.n) * lambda_min);
+  TlsLine line;
+  line.cost = static_cast<double>(m.n) * lambda_min;
+  // (S − λ_max I)·n = 0 for the normal n of λ_min's eigenvector ⊥ λ_max's: take the larger of
+  // the two rows of S − λ_max I (both vanish only for an isotropic scatter, where any normal is
+  // a TLS normal and the default stays).
+  const Eigen::Vector2d row0(m.Muu - lambda_max, m.Muv), row1(m.Muv, m.Mvv - lambda_max);
+  const Eigen::Vector2d& row = row0.squaredNorm() >= row1.squaredNorm() ? row0 : row1;
+  if (row.squaredNorm() > 0.0) line.normal = row.normalized();
+  return line;
+}
+
+bool no_better_than_line(Points2 points, const Normalization2& normalization, double cost) {
+  return !(cost < best_line(points, normalization).cost);
 }
 
 }  // namespace arcid::detail

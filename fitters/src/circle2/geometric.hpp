@@ -43,4 +43,13 @@ bool runaway_circle(const Eigen::Vector3d& abR);
 // degenerate. One pass over the points.
 bool no_better_than_line(Points2 points, const Normalization2& normalization, double cost);
 
+// The total-least-squares line in normalized coordinates: it passes through the centroid (the
+// origin), `normal` is the unit eigenvector of the smallest eigenvalue of the 2×2 scatter, and
+// `cost` = Σ(distance)² = n·λ_min. One pass over the points.
+struct TlsLine {
+  Eigen::Vector2d normal{0.0, 1.0};
+  double cost = 0;
+};
+TlsLine best_line(Points2 points, const Normalization2& normalization);
+
 }  // namespace arcid::detail

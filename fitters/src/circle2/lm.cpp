@@ -1,6 +1,7 @@
 #include "arcid/fitters/circle2/lm.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 
 #include "geometric.hpp"
 #include "run_fit.hpp"
@@ -17,6 +18,10 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
     // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F
     // in floating point: the iterate is a minimum to rounding.
     constexpr double kMaxLambda = 1e16;
+    // λ below ε² of JᵀJ/n's O(1) entries is no damping at all in floating point. The floor keeps
+    // a long run of accepted steps (×0.004 each: 0.01·0.004^134 underflows) from reaching λ = 0,
+    // where the ×10 retries after a rejected step would never end.
+    constexpr double kMinLambda = 1e-20;
     double lambda = options.initial_lambda;
     int iterations = 0;
     const auto result = [&](std::string_view message, FitStatus status) {
@@ -51,7 +56,7 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
       }
       if (!accepted)
         return result("converged (no step decreases F in floating point)", FitStatus::ok);
-      lambda *= 0.004;  // undo the loop's last ×10, then Chernov's ×0.04
+      lambda = std::max(lambda * 0.004, kMinLambda);  // undo the loop's last ×10, then ×0.04
       if (detail::runaway_circle(theta)) {
         fit.summary = fit_failure(
             FitStatus::degenerate_input,

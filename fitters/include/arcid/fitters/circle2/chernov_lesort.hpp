@@ -16,8 +16,8 @@ struct ChernovLesortOptions {
   // trust-region and landau, so all four agree to the same accuracy.
   double gradient_tolerance = 1e-12;
   // Damping λ of (JᵀJ/n + λI)Δ = −Jᵀd/n; ×10 after a rejected step, ×0.04 after an accepted one
-  // (as in lm). In normalized coordinates A, D and ϑ are all O(1) near the data, so λI is
-  // balanced.
+  // (as in lm), never below 1e-20. In normalized coordinates A, D and ϑ are all O(1) near the
+  // data, so λI is balanced.
   double initial_lambda = 0.01;
 };
 
@@ -32,8 +32,12 @@ struct ChernovLesortOptions {
 // so lines are interior points of the parameter space and a step can cross from a circle on one
 // side of a flat sample to the other (Chernov's W example) instead of running away to infinity.
 // Levenberg–Marquardt on (A, D, ϑ) in normalized coordinates, from the chosen algebraic start;
-// steps with 1 + 4AD ≤ 0 or no decrease of F are rejected. A minimum at or beyond a line
-// (|A| → 0, or F not below the best line's) is degenerate_input, never ok. Needs 3 points.
+// steps with 1 + 4AD ≤ 0 or no decrease of F are rejected. When the descent ends at a stationary
+// point no better than the total-least-squares line (a poor local minimum, or a saddle that
+// symmetric data hold the iterates on: the W example from the Kåsa start, whose small circle
+// descends to the symmetric saddle centre (0, 1.02), R = 5.12, F = 82), it is restarted once from
+// that line (A = 0), from which it bends to the better side. A result at or beyond a line
+// (|A| → 0, or F not below the line's) is degenerate_input, never ok. Needs 3 points.
 Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options = {});
 
 }  // namespace arcid
