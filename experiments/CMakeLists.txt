@@ -20,6 +20,8 @@ arcid_add_module(experiments
     src/identification_study.cpp
     src/exp_identification.cpp
     src/exp_observability.cpp
+    src/adversarial_corpus.cpp
+    src/exp_adversarial.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPS arcid::fitters arcid::generators arcid::kinematics nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

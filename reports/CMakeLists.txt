@@ -6,5 +6,6 @@ arcid_add_module(reports
           src/section_robot_design.cpp
           src/section_mpi_scaling.cpp
           src/section_identification.cpp
+          src/section_adversarial.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

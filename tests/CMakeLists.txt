@@ -38,6 +38,9 @@ add_subdirectory(install)
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
   LIBS arcid::experiments)
+arcid_add_test(test_adversarial
+  SOURCES experiments/test_adversarial.cpp
+  LIBS arcid::experiments)
 add_test(NAME experiments.kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_resume.sh $<TARGET_FILE:arcid>)
 set_tests_properties(experiments.kill_resume PROPERTIES PASS_REGULAR_EXPRESSION "byte-identical")

@@ -15,6 +15,7 @@ const std::array kExperiments{
     observability_experiment(),
     ankle_workspace_experiment(),
     robot_design_experiment(),
+    adversarial_experiment(),
 };
 
 }  // namespace

@@ -12,5 +12,6 @@ Experiment robot_design_experiment();
 Experiment identification_simulated_experiment();
 Experiment identification_experimental_experiment();
 Experiment observability_experiment();
+Experiment adversarial_experiment();
 
 }  // namespace arcid::exp

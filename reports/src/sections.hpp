@@ -41,6 +41,7 @@ void render_robot_design(const SectionContext& ctx);
 void render_mpi_scaling(const SectionContext& ctx);
 void render_identification(const SectionContext& ctx);
 void render_observability(const SectionContext& ctx);
+void render_adversarial(const SectionContext& ctx);
 void render_generic_study(const SectionContext& ctx);
 
 }  // namespace arcid::reports

@@ -31,6 +31,22 @@ TEST(Normalization, SurvivesHugeOffsets) {
   EXPECT_FALSE(points_coincide(n.scale, 1e7));
 }
 
+// Spreads whose squares overflow (1e300) or leave the normal range (1e-300): the same centroid
+// and scale as the unit-size data, scaled (issue 9 corpus: magnitude_1e±300 were reported as
+// coincident).
+TEST(Normalization, SpreadsBeyondTheRangeOfSquares) {
+  Eigen::Matrix2Xd p(2, 4);
+  p << 1, 3, 3, 1,  //
+      1, 1, 3, 3;
+  for (const double m : {1e300, 1e-300, 1e160, 1e-160}) {
+    SCOPED_TRACE(m);
+    const auto n = compute_normalization<2>(Eigen::Matrix2Xd(m * p));
+    EXPECT_NEAR(n.scale / m, std::sqrt(2.0), 1e-15);
+    ARCID_EXPECT_NEAR(n.centroid / m, Eigen::Vector2d(2, 2), 1e-15);
+    EXPECT_FALSE(points_coincide(n.scale, 3 * m));
+  }
+}
+
 TEST(Normalization, CoincidentPointsAreDetected) {
   Eigen::Matrix2Xd p = Eigen::Matrix2Xd::Constant(2, 5, 3.25);
   const auto n = compute_normalization<2>(p);

@@ -3,6 +3,7 @@
 // optimum is the circle with centre (0, −3283.3), R = 3283.3 below the points.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/lm.hpp"
 #include "arcid/fitters/circle2/trust_region.hpp"
+#include "arcid/fitters/circle3/geometric3d.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace arcid {
@@ -87,6 +89,39 @@ TEST(Circle2WExample, PlainGeometricFitsNeverReturnARunawayCircleAsOk) {
         EXPECT_FALSE(fit.summary.output_written);
       }
     }
+  }
+}
+
+// The same five points in a tilted plane in space: geometric3d's start (projected:hyper) lies
+// above them and Ceres ran away to R ≈ 1e6, labelled ok (issue 9 corpus); it now retries from
+// the Chernov–Lesort fit in the plane.
+TEST(Circle2WExample, Geometric3dFindsTheOptimumInATiltedPlane) {
+  const Eigen::Matrix3d Q =
+      Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(4, -7, 11);
+  const Eigen::Matrix2Xd w = w_example();
+  Eigen::Matrix3Xd p(3, w.cols());
+  for (Eigen::Index i = 0; i < w.cols(); ++i)
+    p.col(i) = Q * Eigen::Vector3d(w(0, i), w(1, i), 0) + t;
+  const Circle3Fit fit = fit_circle3_geometric3d(p);
+  ASSERT_EQ(fit.summary.status, FitStatus::ok) << fit.summary.message;
+  EXPECT_NEAR((fit.circle.center - (Q * Eigen::Vector3d(0, -3283.3, 0) + t)).norm(), 0.0, kQuoted);
+  EXPECT_NEAR(fit.circle.radius, 3283.3, kQuoted);
+}
+
+// Kåsa and Thomas–Chan solve a 2×2 system by Cramer's rule; on points collinear up to rounding
+// the determinant is rounding noise and gave a finite, meaningless circle labelled ok.
+TEST(Circle2Degenerate, CramerFitsRejectPointsCollinearToRounding) {
+  Eigen::Matrix2Xd p(2, 20);
+  const Eigen::Vector2d d(std::cos(0.3), std::sin(0.3));
+  for (int i = 0; i < 20; ++i) p.col(i) = Eigen::Vector2d(3, 4) + (-1.0 + i / 9.5) * d;
+  Eigen::Matrix2Xd pair(2, 3);
+  pair << 1, 1, 4,  //
+      2, 2, 6;
+  for (const auto* name : {"kasa", "thomas"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(find_circle2_method(name)->fit(p).summary.status, FitStatus::degenerate_input);
+    EXPECT_EQ(find_circle2_method(name)->fit(pair).summary.status, FitStatus::degenerate_input);
   }
 }
 

@@ -14,8 +14,12 @@ Circle2Fit fit_circle_kasa(Points2 points, const KasaOptions& /*options*/) {
     const CircleMoments m = compute_circle_moments(p, norm);
     const double det = m.Muu * m.Mvv - m.Muv * m.Muv;
     Circle2Fit fit;
-    // Cramer's rule on the 2×2 system; det = 0 (collinear) gives a non-finite centre, which
-    // run_circle2_fit reports as degenerate.
+    if (detail::scatter_collinear(m.Muu, m.Muv, m.Mvv)) {
+      fit.summary = fit_failure(FitStatus::degenerate_input,
+                                "points are collinear: no finite circle fits them");
+      return fit;
+    }
+    // Cramer's rule on the 2×2 system.
     const double a = 0.5 * (m.Muz * m.Mvv - m.Mvz * m.Muv) / det;
     const double b = 0.5 * (m.Mvz * m.Muu - m.Muz * m.Muv) / det;
     fit.circle.center = {a, b};

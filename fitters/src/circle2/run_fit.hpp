@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/points.hpp"
@@ -16,6 +17,16 @@ namespace arcid::detail {
 // known only to absolute accuracy ~1e-16, has fewer than four significant digits: the points are
 // collinear for every practical purpose and no finite circle is reported.
 inline constexpr double kMaxNormalizedRadius = 1e12;
+
+// Points on a line to rounding, judged by the 2×2 scatter [[Suu, Suv], [Suv, Svv]] (any positive
+// scale, centred): det/trace² ≈ λ_min/λ_max. Below 64ε the determinant, computed with an absolute
+// error ~ε·trace², has fewer than two significant digits, so a centre solved from it by Cramer's
+// rule (Kåsa, Thomas–Chan) is rounding divided by rounding: finite but meaningless.
+inline bool scatter_collinear(double suu, double suv, double svv) {
+  constexpr double kRelativeDeterminant = 64.0 * std::numeric_limits<double>::epsilon();
+  const double trace = suu + svv;
+  return !(suu * svv - suv * suv > kRelativeDeterminant * trace * trace);
+}
 
 // A normalized-coordinate circle is acceptable when finite and within kMaxNormalizedRadius.
 inline bool plausible_normalized_circle(const Circle2& c) {

@@ -35,11 +35,17 @@ Circle2Fit thomas_chan(Points2 p, const Eigen::Vector2d& origin, double scale) {
   const double b2 = 2.0 * (sy * sy - n * syy);
   const double c1 = sxx * sx - n * sxxx + sx * syy - n * sxyy;
   const double c2 = sxx * sy - n * syyy + sy * syy - n * sxxy;
-  const double det = a1 * b2 - b1 * b1;  // 0 for collinear points: non-finite centre, rejected
+  Circle2Fit fit;
+  // a1 = −2n²·Suu, b1 = −2n²·Suv, b2 = −2n²·Svv in terms of the centred scatter.
+  if (detail::scatter_collinear(-a1, -b1, -b2)) {
+    fit.summary = fit_failure(FitStatus::degenerate_input,
+                              "points are collinear: no finite circle fits them");
+    return fit;
+  }
+  const double det = a1 * b2 - b1 * b1;
   const double a = (c1 * b2 - c2 * b1) / det;
   const double b = (a1 * c2 - b1 * c1) / det;
   const double r2 = (sxx - 2.0 * a * sx + syy - 2.0 * b * sy) / n + a * a + b * b;
-  Circle2Fit fit;
   fit.circle.center = {a, b};
   fit.circle.radius = r2 >= 0.0 ? std::sqrt(r2) : kNaN;
   // Kåsa's objective ⟨(z − 2a·x − 2b·y − k)²⟩, k = R² − a² − b², expanded in the sums; clamped

@@ -25,12 +25,14 @@ Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
         const Eigen::Matrix3Xd in_plane = rel - n * (n.transpose() * rel);
         Eigen::Vector3d a = in_plane.col(in_plane.cols() - 1);
         const double extent = 2.0 * in.normalization.scale;
-        if (!(a.norm() > kShortChord * extent)) {
+        // stableNorm/stableNormalize: coordinates ~1e±300 would overflow or underflow a plain
+        // sum of squares and leave a = 0 (issue 9 corpus, magnitude_1e±300).
+        if (!(a.stableNorm() > kShortChord * extent)) {
           Eigen::Index far = 0;
-          in_plane.colwise().squaredNorm().maxCoeff(&far);
+          in_plane.colwise().stableNorm().maxCoeff(&far);
           a = in_plane.col(far);
         }
-        a.normalize();
+        a.stableNormalize();
         const Eigen::Vector3d o = n.cross(a);
         Eigen::Matrix2Xd uv(2, in.points.cols());
         uv.row(0) = a.transpose() * rel;

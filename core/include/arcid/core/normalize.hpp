@@ -46,9 +46,27 @@ Normalization<Dim> compute_normalization(
     sum_sq += d.squaredNorm();
   }
   const auto count = static_cast<double>(points.cols());
-  const Eigen::Matrix<double, Dim, 1> mean = sum / count;
+  Eigen::Matrix<double, Dim, 1> mean = sum / count;
   n.centroid = origin + mean;
   n.scale = std::sqrt(std::max(0.0, sum_sq / count - mean.squaredNorm()));
+  // Squares of differences beyond ~1e154 overflow and below ~1e-154 leave the normal range
+  // (coordinates ~1e±300 that still have a spread): then again in units of the largest
+  // difference, which costs two more passes but only for such inputs.
+  constexpr double kSafeSpreadLow = 1e-150, kSafeSpreadHigh = 1e150;
+  if (!(n.scale >= kSafeSpreadLow && n.scale <= kSafeSpreadHigh)) {
+    const double unit = (points.colwise() - origin).cwiseAbs().maxCoeff();
+    if (!(unit > 0.0) || !std::isfinite(unit)) return n;  // coincident, or differences overflow
+    sum.setZero();
+    sum_sq = 0.0;
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const Eigen::Matrix<double, Dim, 1> d = (points.col(i) - origin) / unit;
+      sum += d;
+      sum_sq += d.squaredNorm();
+    }
+    mean = sum / count;
+    n.centroid = origin + unit * mean;
+    n.scale = unit * std::sqrt(std::max(0.0, sum_sq / count - mean.squaredNorm()));
+  }
   return n;
 }
 
