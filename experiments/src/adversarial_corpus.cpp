@@ -170,6 +170,13 @@ void decide(const Expectation& e, const FitSummary& s, Verdict& v, double cost, 
   v.pass = v.reason.empty();
 }
 
+template <typename Case>
+std::vector<Case> only(std::vector<Case> cases, const std::string& name) {
+  if (name.empty()) return cases;
+  std::erase_if(cases, [&](const Case& c) { return c.name != name; });
+  return cases;
+}
+
 }  // namespace
 
 std::string_view to_string(Expected expected) {
@@ -394,7 +401,7 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
     c.plane3->center_tolerance = 1e-9 * 10;
     cases.push_back(std::move(c));
   }
-  return cases;
+  return only(std::move(cases), options.only);
 }
 
 std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options) {
@@ -489,7 +496,7 @@ std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options) {
     c.circle = c.plane = status(Expected::finite, "some plane and circle, or a status");
     cases.push_back(std::move(c));
   }
-  return cases;
+  return only(std::move(cases), options.only);
 }
 
 std::vector<ExpectationOverride> expectation_overrides() {

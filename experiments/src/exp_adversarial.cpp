@@ -62,7 +62,8 @@ constexpr int kQuickLargePoints = 10'000;
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
   if (cfg.rank != 0) return;
-  const CorpusOptions options{.large_points = cfg.quick ? kQuickLargePoints : kLargePoints};
+  const CorpusOptions options{.large_points = cfg.quick ? kQuickLargePoints : kLargePoints,
+                              .only = {}};
   const std::vector<AdversarialRow> rows = run_adversarial(methods.circle2, options);
   CsvTable t({"family",       "method",     "case",           "points",       "expected",
               "why",          "status",     "output_written", "finite",       "checked",

@@ -12,19 +12,28 @@
 namespace arcid::exp {
 namespace {
 
-// The large case has 10⁶ points (about a second per method in Release). AddressSanitizer slows
-// every access 3-10×, so under it the case shrinks to 10⁵; ARCID_ADVERSARIAL_LARGE_POINTS
-// overrides either.
+// Every case but the large one is small; the whole table runs in well under a second, so each
+// test below (CTest runs each in its own process) recomputes it with a 10³-point large case.
+constexpr int kSmallLargeCase = 1000;
+
+// The large case alone at full size: 10⁶ points in an optimised build (~1 s per method, ~30 s in
+// all on a loaded 2-core machine). AddressSanitizer slows every access 3-10× and a Debug build
+// (-O0 Eigen) far more, so those run 10⁵ and 10⁴ points; ARCID_ADVERSARIAL_LARGE_POINTS
+// overrides any of them.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kLargePoints = 100'000;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 constexpr int kLargePoints = 100'000;
-#else
+#elif defined(NDEBUG)
 constexpr int kLargePoints = 1'000'000;
+#else
+constexpr int kLargePoints = 10'000;
 #endif
-#else
+#elif defined(NDEBUG)
 constexpr int kLargePoints = 1'000'000;
+#else
+constexpr int kLargePoints = 10'000;
 #endif
 
 int large_points() {
@@ -35,18 +44,31 @@ int large_points() {
   return kLargePoints;
 }
 
-// One run of the whole table, shared by the tests below.
 const std::vector<AdversarialRow>& rows() {
   static const std::vector<AdversarialRow> r =
-      run_adversarial(circle2_methods(), {.large_points = large_points()});
+      run_adversarial(circle2_methods(), {.large_points = kSmallLargeCase, .only = {}});
   return r;
 }
 
+void expect_pass(const AdversarialRow& r) {
+  EXPECT_TRUE(r.verdict.pass) << r.family << " " << r.method << " on " << r.case_name << " ("
+                              << r.points << " points, expected "
+                              << to_string(r.expectation.outcome) << "): " << r.verdict.reason
+                              << " [" << r.summary.message << "]";
+}
+
 TEST(Adversarial, EveryMethodMeetsEveryCasesExpectation) {
-  for (const AdversarialRow& r : rows()) {
-    EXPECT_TRUE(r.verdict.pass) << r.family << " " << r.method << " on " << r.case_name
-                                << " (expected " << to_string(r.expectation.outcome)
-                                << "): " << r.verdict.reason << " [" << r.summary.message << "]";
+  for (const AdversarialRow& r : rows()) expect_pass(r);
+}
+
+TEST(Adversarial, TheLargeCaseAtFullSize) {
+  const int n = large_points();
+  const auto large = run_adversarial(circle2_methods(), {.large_points = n, .only = "large_n"});
+  ASSERT_EQ(large.size(),
+            circle2_methods().size() + plane_methods().size() + circle3_methods().size());
+  for (const AdversarialRow& r : large) {
+    EXPECT_EQ(r.points, n);
+    expect_pass(r);
   }
 }
 
@@ -72,7 +94,7 @@ TEST(Adversarial, CoversEveryRegisteredMethodOnEveryCase) {
     }
     return seen.size();
   };
-  const CorpusOptions small{.large_points = 10};
+  const CorpusOptions small{.large_points = 10, .only = {}};
   EXPECT_EQ(count("circle2"), circle2_methods().size() * circle2_corpus(small).size());
   EXPECT_EQ(count("plane"), plane_methods().size() * circle3_corpus(small).size());
   EXPECT_EQ(count("circle3"), circle3_methods().size() * circle3_corpus(small).size());

@@ -81,6 +81,8 @@ struct CorpusOptions {
   // Points of the large case (a noisy full circle). 10⁶ per issue 9; lower it for slow builds
   // (sanitizers) or quick runs.
   int large_points = 1'000'000;
+  // When not empty, only the case of this name (e.g. "large_n", to run it alone at full size).
+  std::string only;
 };
 
 // The 2D corpus, in a fixed order, with a fixed seed for its noisy cases.
