@@ -300,9 +300,10 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
     AdversarialCase2 c =
         make("nearly_collinear", "20 points on a circle whose sagitta is 1e-12 of the chord", p,
              truth, 1,
+             // The curvature carries ~ε/1e-12 ≈ 1e-4 relative error: 1e-3 R.
              {.outcome = Expected::correct_or_fail,
-              .center_tolerance = 0.05 * R,
-              .radius_tolerance = 0.05 * R,
+              .center_tolerance = 1e-3 * R,
+              .radius_tolerance = 1e-3 * R,
               .why = "the curvature is 1e-12 of the spread, at the coordinates' rounding ~1e-16: "
                      "a line (degenerate) or the circle to a few digits"});
     c.plane3 = status(Expected::degenerate_input,
@@ -318,32 +319,28 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
   }
   {
     const Circle2 truth{{1e7, -1e7}, 1.0};
-    // The coordinates' rounding is 1e7·ε ≈ 2e-9 of R = 1; a 90° arc amplifies it ~10²×.
+    // The coordinates' rounding is 1e7·ε ≈ 2e-9 of R = 1; 1e-7 allows ~50 of those ulps.
     cases.push_back(make("offset_1e7", "90° arc of R = 1 centred at (1e7, −1e7)",
                          arc(truth, 0.3, pi / 2, 20), truth, 1,
                          {.outcome = Expected::correct,
-                          .center_tolerance = 1e-6,
-                          .radius_tolerance = 1e-6,
-                          .normal_tolerance = 1e-6,
+                          .center_tolerance = 1e-7,
+                          .radius_tolerance = 1e-7,
+                          .normal_tolerance = 1e-7,
                           .why = "centring first: the offset costs only its rounding"}));
   }
   for (const double span_deg : {1.0, 5.0}) {
     const Circle2 truth{{1.0, 2.0}, 10.0};
-    // Exact points: the centre's sensitivity to the coordinates' rounding grows like 1/θ²
-    // (≈ 3e3 at 1°) for the geometric fit and up to 1/θ⁴ for algebraic ones: 1e-6 relative.
+    // Exact points: the centre's sensitivity to the coordinates' rounding grows like 1/θ² (≈ 3e3
+    // at 1°) for the geometric fit, yet the errors stay ~1e-12 R: kExactRelative has 100× margin.
     cases.push_back(make(span_deg < 2 ? "arc_1deg" : "arc_5deg", "exact points, 20 on the arc",
                          arc(truth, 0.7, span_deg * deg, 20), truth, 10,
-                         {.outcome = Expected::correct,
-                          .center_tolerance = 1e-6 * 10,
-                          .radius_tolerance = 1e-6 * 10,
-                          .normal_tolerance = 1e-6,
-                          .why = "exact points determine the circle on any arc"}));
+                         exact(10, "exact points determine the circle on any arc")));
   }
   {
     const Circle2 truth{{1.0, 2.0}, 10.0};
-    const double sigma = 1e-4;
-    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * deg, 50);
-    cases.push_back(make("arc_5deg_noisy", "50 points on a 5° arc of R = 10, σ = 1e-4",
+    const double sigma = 1e-3;
+    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * deg, 2000);
+    cases.push_back(make("arc_5deg_noisy", "2000 points on a 5° arc of R = 10, σ = 1e-3",
                          add_noise(t, sigma, 5), truth, 10,
                          from_kcr(truth, t, sigma, "within 8σ of the KCR bound")));
   }
@@ -513,7 +510,11 @@ std::vector<ExpectationOverride> expectation_overrides() {
       {"w_example", "trust-region", runaway},
       {"w_example", "landau", runaway},
       {"arc_5deg_noisy", "kasa",
-       finite("Kåsa's fit is biased towards small circles on short noisy arcs")},
+       finite("Kåsa's fit is biased towards small circles on short noisy arcs (−10 % here)")},
+      {"arc_5deg_noisy", "thomas",
+       finite("Thomas–Chan minimise Kåsa's objective: the same bias towards small circles")},
+      {"arc_5deg_noisy", "constrained",
+       finite("sphere residuals weigh points like Kåsa's objective: biased on short noisy arcs")},
   };
 }
 
@@ -540,6 +541,9 @@ Expectation expectation_for(const AdversarialCase3& c, const Circle3Method& meth
     if (const auto* o = find_override(c.name, method.circle2->name)) {
       return with_normal(o->expectation, c.circle.normal_tolerance);
     }
+  }
+  if (const auto* o = find_override(c.name, method.name)) {  // a 3D method's own exception
+    return o->expectation;
   }
   const bool geometric =
       method.circle2 != nullptr ? method.circle2->geometric_minimum : method.name == "geometric3d";

@@ -41,8 +41,8 @@ struct Expectation {
   std::string_view why;         // one line: why this case/method expects this
 };
 
-// A documented exception to a case's expectation for one method (2D method name; it also
-// applies to projected:<name> on the case embedded in 3D).
+// A documented exception to a case's expectation for one method: a 2D method's name (it also
+// applies to projected:<name> on the case embedded in 3D) or a 3D circle method's.
 struct ExpectationOverride {
   std::string_view case_name;
   std::string_view method;
