@@ -3,6 +3,7 @@
 // every exit.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
@@ -32,9 +33,10 @@ Eigen::Matrix3Xd noisy_arc3() {
                          test::seed_for("termination-arc3"));
 }
 
-// The λ schedule ×0.004 per accepted step reaches 0 after a few steps from λ = 1e-300; without a
-// floor, the ×10 retries after the first rejected step would then never end. With the gradient
-// test off (tolerance 0) the fit can only stop when no step lowers F, i.e. after rejections.
+// The λ schedule ×0.004 per accepted step: without a floor λ = 1e-300 reaches 0 after a few
+// accepted steps (and the default 0.01 after ~134), and the ×10 retries after the next rejected
+// step would then never end. With the gradient test off (tolerance 0) the fit can only stop when
+// no step lowers F, i.e. after rejections.
 TEST(FitTermination, DampingCannotUnderflowIntoAnEndlessRetryLoop) {
   const Eigen::Matrix2Xd p = noisy_arc();
   const Circle2Fit reference = fit_circle_lm(p);
@@ -49,6 +51,23 @@ TEST(FitTermination, DampingCannotUnderflowIntoAnEndlessRetryLoop) {
     // Both minimise the same F: the same circle to the accuracy the default stop gives (1e-9).
     EXPECT_NEAR((fit.circle.center - reference.circle.center).norm(), 0.0, 1e-8);
     EXPECT_NEAR(fit.circle.radius, reference.circle.radius, 1e-8);
+  }
+}
+
+// λ = 0 (or NaN) from the options: ×10 keeps it 0, so the first rejected step would retry
+// forever; it starts at the floor instead and gives the default fit.
+TEST(FitTermination, ANonPositiveInitialDampingStillTerminates) {
+  const Eigen::Matrix2Xd p = noisy_arc();
+  const Circle2Fit reference = fit_circle_lm(p);
+  for (const double lambda : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    SCOPED_TRACE(lambda);
+    const Circle2Fit lm = fit_circle_lm(p, {.gradient_tolerance = 0.0, .initial_lambda = lambda});
+    const Circle2Fit cl =
+        fit_circle_chernov_lesort(p, {.gradient_tolerance = 0.0, .initial_lambda = lambda});
+    for (const Circle2Fit& fit : {lm, cl}) {
+      ASSERT_EQ(fit.summary.status, FitStatus::ok) << fit.summary.message;
+      EXPECT_NEAR((fit.circle.center - reference.circle.center).norm(), 0.0, 1e-8);
+    }
   }
 }
 

@@ -101,7 +101,8 @@ Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& 
     const detail::GeometricPass g = detail::geometric_pass(p, norm, abR);
     return detail::gradient_converged(g.jtg, abR[2], options.gradient_tolerance);
   };
-  double lambda = options.initial_lambda;
+  // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: start at the floor instead.
+  double lambda = options.initial_lambda > kMinLambda ? options.initial_lambda : kMinLambda;
   while (!converged()) {
     if (iterations >= options.max_iterations) return Stop::iteration_cap;
     ++iterations;

@@ -22,7 +22,8 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
     // a long run of accepted steps (×0.004 each: 0.01·0.004^134 underflows) from reaching λ = 0,
     // where the ×10 retries after a rejected step would never end.
     constexpr double kMinLambda = 1e-20;
-    double lambda = options.initial_lambda;
+    // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: start at the floor instead.
+    double lambda = options.initial_lambda > kMinLambda ? options.initial_lambda : kMinLambda;
     int iterations = 0;
     const auto result = [&](std::string_view message, FitStatus status) {
       if (detail::no_better_than_line(p, norm, pass.cost)) {
