@@ -14,7 +14,8 @@ struct LmOptions {
   // agree to ~1e-9 even on a 60° arc (error ≈ tolerance / smallest eigenvalue of JᵀJ/n).
   double gradient_tolerance = 1e-12;
   // Damping λ of (JᵀJ/n + λI)Δ = −Jᵀg/n; ×10 after a rejected step, ×0.04 after an accepted one
-  // (Chernov's CircleFitByLevenbergMarquardtFull). JᵀJ/n has O(1) entries on normalized data.
+  // (Chernov's CircleFitByLevenbergMarquardtFull), never below 1e-20 (a value ≤ 0 starts there).
+  // JᵀJ/n has O(1) entries on normalized data.
   double initial_lambda = 0.01;
 };
 
