@@ -4,6 +4,10 @@
 //                                     full (full circle, σ = 0.01 R)
 //   moments/<N>                       the reference kernel: one pass accumulating the centred
 //                                     moments, the minimum work of any algebraic fit
+//   plane/<method>/<N>                every plane fitter on a 60° arc in space (σ = 0.06 R)
+//   circle3/<method>/<N>              every 3D circle fitter (svd plane) on the same arc
+//   identify/ankle                    identify_two_axes on the simulated ankle protocol
+//                                     (66 + 41 points, σ = 0.04 mm, svd + geometric3d)
 //   mc/fitter-comparison/threads:<T>  Monte Carlo runner throughput (fits/s), 1, 2 and all threads
 //
 // Default run (< 5 minutes): --benchmark_min_time=0.1 unless given; iterative methods (Landau)
@@ -11,25 +15,32 @@
 // arc over seeded trials.
 //
 // Inputs are built before the timed loop; results are DoNotOptimize'd; counters report accuracy
-// (centre error / R) and iterations; a failed fit is SkipWithError. After the run a summary
-// table (time per fit, ns per point, ratio to moments/<N>) is printed and, with
-// --summary=FILE.md, written for the report.
+// and iterations; a failed fit is SkipWithError. After the run a summary table (time per fit,
+// ns per point, ratio to moments/<N>) is printed and, with --summary=FILE.md, written as
+// Markdown; --report_dir=DIR writes it as CSV with a manifest.json, the folder `arcid report`
+// renders as its benchmark section. With --benchmark_repetitions the summary uses the medians.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "arcid/experiments/runner.hpp"
+#include "arcid/experiments/version.hpp"
+#include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/generators/ankle_protocol.hpp"
 #include "arcid/generators/arcs.hpp"
 
 namespace {
@@ -48,7 +59,7 @@ constexpr int kSizes[] = {3, 8, 20, 66, 100, 1000, 10000, 100000};
 // Iterative (non-optimiser) methods such as Landau take ~10^4 sweeps on the 60° arc, i.e. ~10 s
 // per fit at N = 10^5; above this size they are skipped so the default run stays under 5 minutes.
 constexpr int kMaxIterativeSize = 10000;
-// Default --benchmark_min_time (seconds) unless the caller gives one: 168+ benchmarks at the
+// Default --benchmark_min_time (seconds) unless the caller gives one: 300+ benchmarks at the
 // library default of 0.5 s would take well over the 5-minute budget of the default run.
 constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
 
@@ -61,6 +72,25 @@ gen::Arc2Trial make_input(const Scenario2& s, int n) {
   spec.n = n;
   gen::Engine engine = gen::trial_engine(2026, static_cast<std::uint64_t>(n), 0);
   return gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(s.sigma), engine);
+}
+
+// The 3D input: the arc60 scenario in space, R = 1 about a tilted axis away from the origin, so
+// no fit benefits from an axis-aligned or centred frame.
+gen::Arc3Trial make_input3(int n) {
+  gen::Arc3Spec spec;
+  spec.axis.point = Eigen::Vector3d(0.4, -0.7, 1.3);
+  spec.axis.direction = Eigen::Vector3d(0.3, -0.5, 0.81).normalized();
+  spec.point = spec.axis.point + spec.axis.direction.unitOrthogonal();
+  spec.start_angle = -30.0 * kDeg;
+  spec.span = 60.0 * kDeg;
+  spec.n = n;
+  gen::Engine engine = gen::trial_engine(2026, 3000 + static_cast<std::uint64_t>(n), 0);
+  return gen::make_arc3_trial(spec, gen::NoiseModel::gaussian(kScenarios2[0].sigma), engine);
+}
+
+// Angle between two lines (rad), accurate for small angles (atan2, not acos).
+double line_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), std::abs(a.dot(b)));
 }
 
 void register_circle2() {
@@ -104,6 +134,91 @@ void register_moments() {
       state.SetItemsProcessed(state.iterations() * n);
     });
   }
+}
+
+// Counters: normal_error = angle (rad) between the fitted normal and the true axis.
+void register_plane() {
+  for (const PlaneMethod& m : plane_methods()) {
+    for (const int n : kSizes) {
+      if (n < m.min_points) continue;
+      const std::string name = "plane/" + std::string(m.name) + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(name.c_str(), [&m, n](benchmark::State& state) {
+        const gen::Arc3Trial input = make_input3(n);
+        PlaneFit fit;
+        for (auto _ : state) {
+          fit = m.fit(input.points);
+          benchmark::DoNotOptimize(fit);
+        }
+        if (!fit.summary.output_written) {
+          state.SkipWithError(std::string(to_string(fit.summary.status)).c_str());
+          return;
+        }
+        state.counters["normal_error"] = line_angle(fit.plane.normal, input.truth.normal);
+        state.counters["iterations"] = fit.summary.iterations;
+        state.SetItemsProcessed(state.iterations() * n);
+      });
+    }
+  }
+}
+
+// Every 3D circle method with the default (svd) plane. Counters: centre error (/R), normal error
+// (rad) and the circle step's iterations.
+void register_circle3() {
+  const PlaneMethod& plane = *find_plane_method("svd");
+  for (const Circle3Method& m : circle3_methods()) {
+    // projected:landau inherits Landau's ~10^4 sweeps on a 60° arc (see kMaxIterativeSize).
+    const bool slow_iterative = m.circle2 != nullptr && m.family == MethodFamily::iterative;
+    for (const int n : kSizes) {
+      if (n < m.min_points) continue;
+      if (slow_iterative && n > kMaxIterativeSize) continue;
+      const std::string name = "circle3/" + m.name + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(name.c_str(), [&m, &plane, n](benchmark::State& state) {
+        const gen::Arc3Trial input = make_input3(n);
+        Circle3Fit fit;
+        for (auto _ : state) {
+          fit = m.fit(input.points, plane);
+          benchmark::DoNotOptimize(fit);
+        }
+        if (!fit.summary.output_written) {
+          state.SkipWithError(std::string(to_string(fit.summary.status)).c_str());
+          return;
+        }
+        state.counters["center_error"] = (fit.circle.center - input.truth.center).norm();
+        state.counters["normal_error"] = line_angle(fit.circle.normal, input.truth.normal);
+        state.counters["iterations"] = fit.summary.iterations;
+        state.SetItemsProcessed(state.iterations() * n);
+      });
+    }
+  }
+}
+
+// identify_two_axes on one simulated ankle-protocol trial with the defaults (svd plane,
+// geometric3d circle, covariance propagation included). Counters: axis angle errors (deg),
+// error of the common-normal length a (mm) and the iterations of both circle fits.
+void register_identify() {
+  benchmark::RegisterBenchmark("identify/ankle", [](benchmark::State& state) {
+    const AnkleModel model;
+    const gen::AnkleProtocolSpec protocol = gen::AnkleProtocolSpec::simulated();
+    gen::Engine engine = gen::trial_engine(2026, 4000, 0);
+    const gen::AnkleTrial trial = gen::make_ankle_trial(
+        model, protocol, gen::NoiseModel::gaussian(gen::kAnkleSigmaModelUnits), engine);
+    TwoAxisIdentification id;
+    for (auto _ : state) {
+      id = identify_two_axes(trial.dp.points, trial.ie.points);
+      benchmark::DoNotOptimize(id);
+    }
+    if (!id.summary.ok()) {
+      state.SkipWithError(std::string(to_string(id.summary.status)).c_str());
+      return;
+    }
+    state.counters["uaj_angle_error_deg"] =
+        line_angle(id.uaj.axis.direction, trial.true_uaj.direction) / kDeg;
+    state.counters["stj_angle_error_deg"] =
+        line_angle(id.stj.axis.direction, trial.true_stj.direction) / kDeg;
+    state.counters["a_error_mm"] = std::abs(id.distance - std::abs(trial.true_uaj_to_stj.a));
+    state.counters["iterations"] = id.uaj.fit.summary.iterations + id.stj.fit.summary.iterations;
+    state.SetItemsProcessed(state.iterations() * (protocol.dp_count + protocol.ie_count));
+  });
 }
 
 // The Monte Carlo runner's throughput on the fitter-comparison workload (60° arc, σ = 0.06,
@@ -175,11 +290,15 @@ void register_mc() {
 // it is computed here rather than read off the single-input benchmark counters.
 constexpr int kIterationTrials = 201;  // odd: the median is one trial's count
 
-std::string geometric_iteration_table() {
-  std::string out =
-      "\n| geometric fit (60° arc, σ = 0.06, Hyper start) | N | median iterations | max |\n"
-      "|---|---|---|---|\n";
-  char line[256];
+struct IterationRow {
+  std::string method;
+  int n;
+  int median;
+  int max;
+};
+
+std::vector<IterationRow> geometric_iterations() {
+  std::vector<IterationRow> rows;
   for (const Circle2Method& m : circle2_methods()) {
     if (m.family != MethodFamily::geometric) continue;
     for (const int n : {20, 100, 1000}) {
@@ -198,16 +317,14 @@ std::string geometric_iteration_table() {
       }
       if (iterations.empty()) continue;
       std::sort(iterations.begin(), iterations.end());
-      std::snprintf(line, sizeof line, "| %s | %d | %d | %d |\n", std::string(m.name).c_str(), n,
-                    iterations[iterations.size() / 2], iterations.back());
-      out += line;
+      rows.push_back(
+          {std::string(m.name), n, iterations[iterations.size() / 2], iterations.back()});
     }
   }
-  return out;
+  return rows;
 }
 
 struct McRate {
-  std::string name;
   double fits_per_second;      // wall clock
   double fits_per_cpu_second;  // process CPU time, all threads together
 };
@@ -215,80 +332,158 @@ struct McRate {
 // Collects every run so the summary can relate each fit to the reference kernel. CPU time, not
 // wall time: on a shared, loaded machine wall time includes time the process was descheduled.
 // Benchmarks that set UseRealTime (the Monte Carlo runner) report their fits/s counter instead.
+// With repetitions the median aggregate (reported after the repetitions) replaces the values.
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
+      if (r.error_occurred) continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      const std::string name = r.run_name.str();
       const double to_ns = r.time_unit == benchmark::kNanosecond    ? 1.0
                            : r.time_unit == benchmark::kMicrosecond ? 1e3
                            : r.time_unit == benchmark::kMillisecond ? 1e6
                                                                     : 1e9;
       if (const auto it = r.counters.find("fits_per_second"); it != r.counters.end()) {
         const double fits = r.counters.at("fits_per_iteration").value;
-        mc_.push_back(
-            {r.benchmark_name(), it->second.value, fits / (r.GetAdjustedCPUTime() * to_ns * 1e-9)});
+        mc_[name] = {it->second.value, fits / (r.GetAdjustedCPUTime() * to_ns * 1e-9)};
         continue;
       }
-      ns_[r.benchmark_name()] = r.GetAdjustedCPUTime() * to_ns;
+      ns_[name] = r.GetAdjustedCPUTime() * to_ns;
     }
     ConsoleReporter::ReportRuns(runs);
   }
   [[nodiscard]] const std::map<std::string, double>& ns() const { return ns_; }
-  [[nodiscard]] const std::vector<McRate>& mc() const { return mc_; }
+  [[nodiscard]] const std::map<std::string, McRate>& mc() const { return mc_; }
 
  private:
   std::map<std::string, double> ns_;
-  std::vector<McRate> mc_;
+  std::map<std::string, McRate> mc_;  // "mc/fitter-comparison/threads:1" sorts first
 };
 
-// Per-fit timings; the last name component is N for every benchmark that has a moments/<N>
-// counterpart (the others get no ns/point or ratio).
-std::string summary_table(const std::map<std::string, double>& ns) {
-  std::string out =
-      "| benchmark | CPU time per fit (ns) | ns per point | × moments kernel "
-      "|\n|---|---|---|---|\n";
-  char line[256];
+struct SummaryRow {
+  std::string benchmark;
+  double ns;
+  double ns_per_point;  // NaN without a point count
+  double ratio;         // to moments/<N>; NaN for benchmarks that are not 2D circle fits
+};
+
+// The last name component is N for every sized benchmark; only the 2D circle fits (and the
+// kernel itself) are related to the 2D moments kernel.
+std::vector<SummaryRow> summary_rows(const std::map<std::string, double>& ns) {
+  std::vector<SummaryRow> rows;
   for (const auto& [name, t] : ns) {
     const std::string n = name.substr(name.rfind('/') + 1);
     const bool sized = !n.empty() && n.find_first_not_of("0123456789") == std::string::npos;
-    const auto ref = sized ? ns.find("moments/" + n) : ns.end();
-    const double ratio = ref == ns.end() ? std::nan("") : t / ref->second;
-    std::snprintf(line, sizeof line, "| %s | %.1f | %.2f | %.2f |\n", name.c_str(), t,
-                  sized ? t / std::stod(n) : std::nan(""), ratio);
+    const bool circle2 = name.rfind("circle2/", 0) == 0 || name.rfind("moments/", 0) == 0;
+    const auto ref = sized && circle2 ? ns.find("moments/" + n) : ns.end();
+    rows.push_back({name, t, sized ? t / std::stod(n) : std::nan(""),
+                    ref == ns.end() ? std::nan("") : t / ref->second});
+  }
+  return rows;
+}
+
+std::string markdown(const std::vector<SummaryRow>& rows, const std::map<std::string, McRate>& mc,
+                     const std::vector<IterationRow>& iterations) {
+  std::string out =
+      "| benchmark | CPU time per fit (ns) | ns per point | × moments kernel "
+      "|\n|---|---|---|---|\n";
+  char line[320];
+  for (const SummaryRow& r : rows) {
+    std::snprintf(line, sizeof line, "| %s | %.1f | %.2f | %.2f |\n", r.benchmark.c_str(), r.ns,
+                  r.ns_per_point, r.ratio);
+    out += line;
+  }
+  // Wall-clock speed-up over one thread, and parallel efficiency from process CPU time (which a
+  // loaded machine does not distort: it shows the runner's own overhead, not the contention).
+  if (!mc.empty()) {
+    out +=
+        "\n| Monte Carlo runner | fits/s (wall) | × 1 thread (wall) | fits per CPU-second | "
+        "CPU efficiency vs 1 thread |\n|---|---|---|---|---|\n";
+    const McRate& one = mc.begin()->second;
+    for (const auto& [name, r] : mc) {
+      std::snprintf(line, sizeof line, "| %s | %.0f | %.2f | %.0f | %.2f |\n", name.c_str(),
+                    r.fits_per_second, r.fits_per_second / one.fits_per_second,
+                    r.fits_per_cpu_second, r.fits_per_cpu_second / one.fits_per_cpu_second);
+      out += line;
+    }
+  }
+  out +=
+      "\n| geometric fit (60° arc, σ = 0.06, Hyper start) | N | median iterations | max |\n"
+      "|---|---|---|---|\n";
+  for (const IterationRow& r : iterations) {
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d |\n", r.method.c_str(), r.n, r.median,
+                  r.max);
     out += line;
   }
   return out;
 }
 
-// Wall-clock speed-up over one thread, and parallel efficiency from process CPU time (which a
-// loaded machine does not distort: it shows the runner's own overhead, not the contention).
-std::string mc_table(const std::vector<McRate>& rates) {
-  if (rates.empty()) return "";
-  std::string out =
-      "\n| Monte Carlo runner | fits/s (wall) | × 1 thread (wall) | fits per CPU-second | "
-      "CPU efficiency vs 1 thread |\n|---|---|---|---|---|\n";
-  const McRate& one = rates.front();  // registered first: threads:1
-  char line[320];
-  for (const McRate& r : rates) {
-    std::snprintf(line, sizeof line, "| %s | %.0f | %.2f | %.0f | %.2f |\n", r.name.c_str(),
-                  r.fits_per_second, r.fits_per_second / one.fits_per_second, r.fits_per_cpu_second,
-                  r.fits_per_cpu_second / one.fits_per_cpu_second);
-    out += line;
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one = std::nan(""), five = std::nan(""), fifteen = std::nan("");
+  in >> one >> five >> fifteen;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f", one, five, fifteen);
+  return text;
+}
+
+// The folder `arcid report` renders as its benchmark section (reports/src/section_benchmarks.cpp):
+// manifest.json, summary.csv, mc.csv, iterations.csv.
+void write_report_dir(const std::filesystem::path& dir, const std::vector<SummaryRow>& rows,
+                      const std::map<std::string, McRate>& mc,
+                      const std::vector<IterationRow>& iterations, const std::string& command,
+                      const std::string& load_before, double wall_s) {
+  std::filesystem::create_directories(dir);
+  std::ofstream summary(dir / "summary.csv");
+  summary.precision(6);
+  summary << "benchmark,cpu_ns_per_fit,ns_per_point,ratio_to_moments\n";
+  for (const SummaryRow& r : rows) {
+    summary << r.benchmark << ',' << r.ns << ',' << r.ns_per_point << ',' << r.ratio << '\n';
   }
-  return out;
+  std::ofstream mc_csv(dir / "mc.csv");
+  mc_csv << "benchmark,fits_per_second_wall,fits_per_cpu_second\n";
+  for (const auto& [name, r] : mc) {
+    mc_csv << name << ',' << r.fits_per_second << ',' << r.fits_per_cpu_second << '\n';
+  }
+  std::ofstream it_csv(dir / "iterations.csv");
+  it_csv << "method,n,median_iterations,max_iterations\n";
+  for (const IterationRow& r : iterations) {
+    it_csv << r.method << ',' << r.n << ',' << r.median << ',' << r.max << '\n';
+  }
+  const nlohmann::ordered_json manifest = {
+      {"experiment", "benchmarks"},
+      {"reproduces", "new: speed of every fitter against the one-pass moments kernel (issue 7)"},
+      {"seed", 2026},
+      {"trials", 1},
+      {"threads", 1},
+      {"git_revision", exp::git_revision()},
+      {"build_type", exp::build_type()},
+      {"wall_time_s", wall_s},
+      {"command", command},
+      {"load_average_before", load_before},
+      {"load_average_after", load_average()},
+      {"files", {"summary.csv", "mc.csv", "iterations.csv"}}};
+  std::ofstream(dir / "manifest.json") << manifest.dump(2) << '\n';
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string load_before = load_average();
   std::string summary_path;
+  std::string report_dir;
+  std::string command = "arcid-bench";
   std::vector<char*> args;
   bool min_time_given = false;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    if (i > 0) command += " " + a;
     if (a.rfind("--summary=", 0) == 0) {
       summary_path = a.substr(10);
+    } else if (a.rfind("--report_dir=", 0) == 0) {
+      report_dir = a.substr(13);
     } else {
       min_time_given = min_time_given || a.rfind("--benchmark_min_time", 0) == 0;
       args.push_back(argv[i]);
@@ -301,13 +496,22 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
   register_moments();
   register_circle2();
+  register_plane();
+  register_circle3();
+  register_identify();
   register_mc();
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const std::string table =
-      summary_table(reporter.ns()) + mc_table(reporter.mc()) + geometric_iteration_table();
+  const std::vector<SummaryRow> rows = summary_rows(reporter.ns());
+  const std::vector<IterationRow> iterations = geometric_iterations();
+  const std::string table = markdown(rows, reporter.mc(), iterations);
   std::fputs(table.c_str(), stdout);
   if (!summary_path.empty()) std::ofstream(summary_path) << table;
+  if (!report_dir.empty()) {
+    write_report_dir(
+        report_dir, rows, reporter.mc(), iterations, command, load_before,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
   benchmark::Shutdown();
   return 0;
 }

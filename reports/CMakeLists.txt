@@ -5,6 +5,7 @@ arcid_add_module(reports
           src/section_ankle_workspace.cpp
           src/section_robot_design.cpp
           src/section_mpi_scaling.cpp
+          src/section_benchmarks.cpp
           src/section_identification.cpp
           src/section_adversarial.cpp
   PUBLIC_DEPS arcid::core

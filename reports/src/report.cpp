@@ -39,6 +39,7 @@ constexpr std::array kSections{
                     &render_adversarial},
     SectionRenderer{"mpi-scaling", "Scaling of a run over threads and MPI ranks",
                     &render_mpi_scaling},
+    SectionRenderer{"benchmarks", "Speed of the fitters (arcid-bench)", &render_benchmarks},
 };
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {

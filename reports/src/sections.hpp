@@ -39,6 +39,7 @@ void render_noise_arc_sweep(const SectionContext& ctx);
 void render_ankle_workspace(const SectionContext& ctx);
 void render_robot_design(const SectionContext& ctx);
 void render_mpi_scaling(const SectionContext& ctx);
+void render_benchmarks(const SectionContext& ctx);
 void render_identification(const SectionContext& ctx);
 void render_observability(const SectionContext& ctx);
 void render_adversarial(const SectionContext& ctx);
