@@ -11,7 +11,7 @@ arcid_add_test(test_core
   SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
-  SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp
+  SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
   LIBS arcid::fitters)
 arcid_add_test(test_kinematics
   SOURCES kinematics/test_dh_chain.cpp kinematics/test_rotation.cpp kinematics/test_ankle_model.cpp kinematics/test_ankle_workspace.cpp

@@ -120,7 +120,12 @@ TEST(Circle2Identities, GeometricFitsConvergeToTheSameMinimum) {
     SCOPED_TRACE(name);
     const Circle2Fit lm = fit_circle_lm(p);
     expect_ok(lm);
-    ASSERT_EQ(lm.summary.message, "converged (gradient)");  // the reference met the gradient rule
+    // The reference meets the gradient rule, or stops because no step decreases F in floating
+    // point: on the flat 60° minima F cannot resolve the last ~1e-9 of R, and which of the two
+    // happens depends on rounding in the Hyper start. It is then within cost_tol (below).
+    const bool lm_by_cost =
+        lm.summary.message == "converged (no step decreases F in floating point)";
+    ASSERT_TRUE(lm.summary.message == "converged (gradient)" || lm_by_cost) << lm.summary.message;
     LmOptions lm_kasa_start;
     lm_kasa_start.start = Circle2Start::kasa;
     LandauOptions fast;
@@ -158,7 +163,7 @@ TEST(Circle2Identities, GeometricFitsConvergeToTheSameMinimum) {
       SCOPED_TRACE(other_name);
       expect_ok(fit);
       const bool by_cost = fit.summary.message == "converged (cost unchanged in floating point)";
-      const double tol = by_cost ? std::max(gradient_tol, cost_tol) : gradient_tol;
+      const double tol = by_cost || lm_by_cost ? std::max(gradient_tol, cost_tol) : gradient_tol;
       ARCID_EXPECT_NEAR(fit.circle.center, lm.circle.center, tol);
       EXPECT_NEAR(fit.circle.radius, lm.circle.radius, tol);
       EXPECT_NEAR(fit.summary.final_cost, lm.summary.final_cost, 1e-12 * lm.summary.final_cost);

@@ -7,21 +7,12 @@ namespace arcid {
 
 Circle2Fit fit_circle_pratt(Points2 points, const PrattOptions& /*options*/) {
   return detail::run_circle2_fit(points, 3, [](Points2 p, const Normalization2& norm) {
-    const Eigen::MatrixX4d Z = detail::algebraic_design_matrix(p, norm);
     Eigen::Matrix4d N;  // N_P: 𝐀ᵀN_P𝐀 = B² + C² − 4AD
     N << 0, 0, 0, -2,   //
         0, 1, 0, 0,     //
         0, 0, 1, 0,     //
         -2, 0, 0, 0;
-    Circle2Fit fit;
-    const auto sol = detail::solve_algebraic_svd(Z, N);
-    if (!sol) {
-      fit.summary = fit_failure(FitStatus::numerical_failure, "no positive generalized eigenvalue");
-      return fit;
-    }
-    fit.circle = detail::circle_from_algebraic(sol->coeffs);
-    fit.summary = fit_success(sol->exact ? "exact fit (SVD)" : "closed form (SVD)", 0, sol->eta);
-    return fit;
+    return detail::fit_constrained_algebraic(detail::algebraic_r_factor(p, norm), N);
   });
 }
 

@@ -19,21 +19,32 @@ Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options) {
     const double k = std::sqrt(options.mean_square_radius);
     const double inv_scale = k / norm.scale;
     const Eigen::Index n = p.cols();
-    Eigen::Matrix3Xd sphere(3, n);
-    Eigen::VectorXd w(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
+    const auto sphere_point = [&](Eigen::Index i, double& weight) {
       const double u = (p(0, i) - norm.centroid.x()) * inv_scale;
       const double v = (p(1, i) - norm.centroid.y()) * inv_scale;
       const double z = u * u + v * v;
-      sphere.col(i) = Eigen::Vector3d(u, v, z) / (1.0 + z);
-      w[i] = options.weighted ? (1.0 + z) * (1.0 + z) : 1.0;
-    }
+      weight = options.weighted ? (1.0 + z) * (1.0 + z) : 1.0;
+      return Eigen::Vector3d(Eigen::Vector3d(u, v, z) / (1.0 + z));
+    };
     // Two passes (centroid, then scatter about it) rather than raw second moments: the sphere
-    // points sit ~½ from the origin, and the plane's normal is set by their small spread.
-    const double wsum = w.sum();
-    const Eigen::Vector3d mean = sphere * w / wsum;
-    const Eigen::Matrix3Xd centred = sphere.colwise() - mean;
-    const Eigen::Matrix3d scatter = centred * w.asDiagonal() * centred.transpose();
+    // points sit ~½ from the origin, and the plane's normal is set by their small spread. The
+    // sphere points are recomputed in the second pass instead of stored, so the fit allocates
+    // nothing that grows with n.
+    double wsum = 0.0;
+    Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double w = 0.0;
+      const Eigen::Vector3d x = sphere_point(i, w);
+      wsum += w;
+      weighted_sum += w * x;
+    }
+    const Eigen::Vector3d mean = weighted_sum / wsum;
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double w = 0.0;
+      const Eigen::Vector3d d = sphere_point(i, w) - mean;
+      scatter.selfadjointView<Eigen::Lower>().rankUpdate(d, w);  // the solver reads the lower part
+    }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
     if (eig.info() != Eigen::Success) {
       fit.summary = fit_failure(FitStatus::numerical_failure, "eigensolver failed");

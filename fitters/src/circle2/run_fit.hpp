@@ -40,12 +40,15 @@ inline bool plausible_normalized_circle(const Circle2& c) {
 template <typename Kernel>
 Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& kernel) {
   Circle2Fit out;
-  if (auto bad = check_points(points, min_points)) {
+  // One pass for the count, finiteness, normalization and coincidence checks: for the cheapest
+  // fits (Kasa, Thomas) a separate pass per check costs as much as the fit itself.
+  const PointScan<2> scan = scan_points<2>(points);
+  if (auto bad = check_points(points.cols(), scan.all_finite, min_points)) {
     out.summary = *bad;
     return out;
   }
-  const Normalization2 norm = compute_normalization<2>(points);
-  if (points_coincide(norm.scale, points.cwiseAbs().maxCoeff())) {
+  const Normalization2& norm = scan.normalization;
+  if (points_coincide(norm.scale, scan.max_abs_coordinate)) {
     out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
     return out;
   }

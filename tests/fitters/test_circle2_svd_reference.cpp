@@ -1,0 +1,156 @@
+// The SVD-form fits (hyper, pratt, taubin) stream the design matrix through a blocked QR and
+// take the SVD of its 4×4 R factor; riemann recomputes its sphere points instead of storing
+// them. Here each is checked against the plain route on the full n-row matrix (JacobiSVD and
+// BDCSVD of Z, the stored sphere points): on random noisy arcs the circles agree to 1e-12 of R.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "arcid/core/normalize.hpp"
+#include "arcid/fitters/circle2/hyper.hpp"
+#include "arcid/fitters/circle2/pratt.hpp"
+#include "arcid/fitters/circle2/riemann.hpp"
+#include "arcid/fitters/circle2/taubin.hpp"
+#include "arcs.hpp"
+
+namespace arcid {
+namespace {
+
+using std::numbers::pi;
+
+// Both routes are backward stable and differ only in rounding (column-pivoted vs. streamed
+// Householder QR, then different 4×4 SVDs); the arcs below (span ≥ 45°, σ ≤ 0.1 R) amplify
+// rounding by at most ~10³, so 1e-12 of R leaves a margin of ~10 over the observed differences.
+constexpr double kAgree = 1e-12;
+
+Circle2 from_algebraic(const Eigen::Vector4d& a) {
+  const Eigen::Vector2d center(-a[1] / (2.0 * a[0]), -a[2] / (2.0 * a[0]));
+  return {center, std::sqrt(center.squaredNorm() - a[3] / a[0])};
+}
+
+// Z = [z u v 1] of the normalized points, stored in full.
+Eigen::MatrixX4d design(const Eigen::Matrix2Xd& p, const Normalization2& norm) {
+  const Eigen::Matrix2Xd q = norm.apply(p);
+  Eigen::MatrixX4d Z(q.cols(), 4);
+  Z.col(0) = q.colwise().squaredNorm().transpose();
+  Z.col(1) = q.row(0).transpose();
+  Z.col(2) = q.row(1).transpose();
+  Z.col(3).setOnes();
+  return Z;
+}
+
+enum class Constraint { hyper, pratt };
+
+// Chernov's HyperSVD/PrattSVD on the full matrix with the SVD solver `Svd`.
+template <template <typename> class Svd>
+Circle2 reference_constrained(const Eigen::Matrix2Xd& p, Constraint constraint) {
+  const Normalization2 norm = compute_normalization<2>(p);
+  const Eigen::MatrixX4d Z = design(p, norm);
+  Eigen::Matrix4d N;
+  if (constraint == Constraint::hyper) {
+    N << 8.0 * Z.col(0).mean(), 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 0;
+  } else {
+    N << 0, 0, 0, -2, 0, 1, 0, 0, 0, 0, 1, 0, -2, 0, 0, 0;
+  }
+  const Svd<Eigen::MatrixXd> svd(Z, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::MatrixXd V = svd.matrixV();
+  Eigen::Vector4d a;
+  if (s[3] < 1e-12 * s[0]) {
+    a = V.col(3);
+  } else {
+    const Eigen::MatrixXd Y = V * s.asDiagonal() * V.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Y * N.inverse() * Y);
+    a = V * s.cwiseInverse().asDiagonal() * V.transpose() * eig.eigenvectors().col(1);
+  }
+  return denormalize(from_algebraic(a), norm);
+}
+
+// TaubinSVD: the last right singular vector of [(z − M_z)/(2√M_z), u, v].
+template <template <typename> class Svd>
+Circle2 reference_taubin(const Eigen::Matrix2Xd& p) {
+  const Normalization2 norm = compute_normalization<2>(p);
+  Eigen::MatrixXd Z = design(p, norm).leftCols<3>();
+  const double Mz = Z.col(0).mean();
+  const double root = 2.0 * std::sqrt(Mz);
+  Z.col(0) = (Z.col(0).array() - Mz) / root;
+  const Svd<Eigen::MatrixXd> svd(Z, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::Vector3d w = svd.matrixV().col(2);
+  const double A = w[0] / root;
+  return denormalize(from_algebraic(Eigen::Vector4d(A, w[1], w[2], -Mz * A)), norm);
+}
+
+// Lillekjendlie's plane through the stored sphere points (default options: ⟨z⟩ = ¼, unweighted).
+Circle2 reference_riemann(const Eigen::Matrix2Xd& p) {
+  const Normalization2 norm = compute_normalization<2>(p);
+  const double k = 0.5;
+  const Eigen::Matrix2Xd q = norm.apply(p) * k;
+  Eigen::Matrix3Xd sphere(3, q.cols());
+  for (Eigen::Index i = 0; i < q.cols(); ++i) {
+    const double z = q.col(i).squaredNorm();
+    sphere.col(i) = Eigen::Vector3d(q(0, i), q(1, i), z) / (1.0 + z);
+  }
+  const Eigen::Vector3d mean = sphere.rowwise().mean();
+  const Eigen::Matrix3Xd centred = sphere.colwise() - mean;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred * centred.transpose());
+  const Eigen::Vector3d normal = eig.eigenvectors().col(0);
+  const double c = -normal.dot(mean);
+  const Circle2 scaled = from_algebraic(Eigen::Vector4d(normal[2] + c, normal[0], normal[1], c));
+  return denormalize({scaled.center / k, scaled.radius / k}, norm);
+}
+
+::testing::AssertionResult agrees(const Circle2Fit& fit, const Circle2& reference, double radius) {
+  if (!fit.summary.ok()) return ::testing::AssertionFailure() << "fit failed";
+  const double dc = (fit.circle.center - reference.center).norm() / radius;
+  const double dr = std::abs(fit.circle.radius - reference.radius) / radius;
+  if (dc <= kAgree && dr <= kAgree) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "centre differs by " << dc << " R, radius by " << dr
+                                       << " R (tolerance " << kAgree << ")";
+}
+
+template <typename Matrix>
+using Jacobi = Eigen::JacobiSVD<Matrix>;
+template <typename Matrix>
+using Bdc = Eigen::BDCSVD<Matrix>;
+
+TEST(Circle2SvdReference, StreamedRFactorAgreesWithFullMatrixSvd) {
+  const std::uint64_t seed = test::seed_for("Circle2SvdReference.StreamedRFactor");
+  boost::random::mt19937_64 engine(seed);
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Sizes around the 64-row block boundary and several blocks.
+  const int sizes[] = {3, 4, 7, 20, 63, 64, 65, 129, 1000, 4000};
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = sizes[trial % std::size(sizes)];
+    const double radius = std::pow(10.0, -2.0 + 5.0 * unit(engine));  // 1e-2 .. 1e3
+    const Circle2 truth{{(unit(engine) - 0.5) * 2e3 * radius, (unit(engine) - 0.5) * 2e3 * radius},
+                        radius};
+    const double span = (45.0 + 315.0 * unit(engine)) * pi / 180.0;
+    const double sigma = radius * std::pow(10.0, -4.0 + 3.0 * unit(engine));  // 1e-4 .. 0.1 R
+    const Eigen::Matrix2Xd points =
+        test::add_noise(test::arc_points(truth, 2.0 * pi * unit(engine), span, n), sigma,
+                        seed + static_cast<std::uint64_t>(trial));
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", n " +
+                 std::to_string(n) + ", span " + std::to_string(span * 180.0 / pi) + "°, σ/R " +
+                 std::to_string(sigma / radius));
+    EXPECT_TRUE(agrees(fit_circle_hyper(points),
+                       reference_constrained<Jacobi>(points, Constraint::hyper), radius));
+    EXPECT_TRUE(agrees(fit_circle_hyper(points),
+                       reference_constrained<Bdc>(points, Constraint::hyper), radius));
+    EXPECT_TRUE(agrees(fit_circle_pratt(points),
+                       reference_constrained<Jacobi>(points, Constraint::pratt), radius));
+    EXPECT_TRUE(agrees(fit_circle_pratt(points),
+                       reference_constrained<Bdc>(points, Constraint::pratt), radius));
+    EXPECT_TRUE(agrees(fit_circle_taubin(points), reference_taubin<Jacobi>(points), radius));
+    EXPECT_TRUE(agrees(fit_circle_taubin(points), reference_taubin<Bdc>(points), radius));
+    EXPECT_TRUE(agrees(fit_circle_riemann(points), reference_riemann(points), radius));
+  }
+}
+
+}  // namespace
+}  // namespace arcid
