@@ -70,10 +70,10 @@ void render_benchmarks(const SectionContext& ctx) {
     }
     std::string family = name.substr(0, first);
     std::string label = first == last ? family : name.substr(first + 1, last - first - 1);
-    if (family == "circle2") {  // circle2/<method>/<scenario>/<N>: one table per scenario
-      const std::size_t scenario = label.rfind('/');
-      family += "/" + label.substr(scenario + 1);
-      label = label.substr(0, scenario);
+    const std::size_t scenario = label.rfind('/');
+    if (family == "circle2" && scenario != std::string::npos) {  // circle2/<m>/<scenario>/<N>
+      family.append(1, '/').append(label, scenario + 1, std::string::npos);
+      label.resize(scenario);
     }
     Pivot& p = families[family];
     const long n = std::stol(tail);

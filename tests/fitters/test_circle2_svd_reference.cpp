@@ -62,7 +62,7 @@ Circle2 reference_constrained(const Eigen::Matrix2Xd& p, Constraint constraint) 
   const Eigen::VectorXd s = svd.singularValues();
   const Eigen::MatrixXd V = svd.matrixV();
   Eigen::Vector4d a;
-  if (s[3] < 1e-12 * s[0]) {
+  if (s.size() < 4 || s[3] < 1e-12 * s[0]) {  // n = 3: three singular values
     a = V.col(3);
   } else {
     const Eigen::MatrixXd Y = V * s.asDiagonal() * V.transpose();
