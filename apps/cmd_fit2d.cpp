@@ -8,6 +8,7 @@
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
 #include "json_io.hpp"
+#include "method_args.hpp"
 
 namespace arcid::cli {
 
@@ -24,10 +25,7 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", args.json, "Machine-readable output");
   cmd->callback([&exit_code] {
-    const Circle2Method* method = find_circle2_method(args.method);
-    if (method == nullptr) {
-      throw std::invalid_argument("unknown 2D method '" + args.method + "' (see `arcid list`)");
-    }
+    const Circle2Method* method = &circle2_method_arg(args.method);
     const Eigen::Matrix2Xd points = read_points2(args.input);
     const Circle2Fit fit = method->fit(points);
     const double rms_residual =

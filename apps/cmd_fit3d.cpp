@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "fit3d_json.hpp"
 #include "json_io.hpp"
+#include "method_args.hpp"
 
 namespace arcid::cli {
 
@@ -31,15 +32,8 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", args.json, "Machine-readable output");
   cmd->callback([&exit_code] {
-    const PlaneMethod* plane = find_plane_method(args.plane);
-    if (plane == nullptr) {
-      throw std::invalid_argument("unknown plane method '" + args.plane + "' (see `arcid list`)");
-    }
-    const Circle3Method* circle = find_circle3_method(args.circle);
-    if (circle == nullptr) {
-      throw std::invalid_argument("unknown 3D circle method '" + args.circle +
-                                  "' (see `arcid list`)");
-    }
+    const PlaneMethod* plane = &plane_method_arg(args.plane);
+    const Circle3Method* circle = &circle3_method_arg(args.circle);
     const Eigen::Matrix3Xd points = read_points3(args.input);
     const Circle3Fit fit = circle->fit(points, *plane);
     const bool written = fit.summary.output_written;

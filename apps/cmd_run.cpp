@@ -8,6 +8,7 @@
 #include "arcid/experiments/experiment.hpp"
 #include "arcid/reports/report.hpp"
 #include "commands.hpp"
+#include "method_args.hpp"
 #include "process_group.hpp"
 
 namespace arcid::cli {
@@ -36,11 +37,7 @@ exp::MethodSet method_set(const RunArgs& a) {
   if (a.methods.empty()) return {};
   chosen.clear();
   for (const auto& name : a.methods) {
-    const Circle2Method* m = find_circle2_method(name);
-    if (m == nullptr) {
-      throw std::invalid_argument("unknown 2D method '" + name + "' in --methods");
-    }
-    chosen.push_back(*m);
+    chosen.push_back(circle2_method_arg(name, "in --methods"));
   }
   return exp::MethodSet{chosen};
 }

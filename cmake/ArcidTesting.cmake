@@ -8,5 +8,7 @@ function(arcid_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} arcid_test_support GTest::gtest_main)
   arcid_set_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # 600 s: the heaviest Monte Carlo tests take ~2 min under ASan on 2 busy cores; a hang still
+  # fails instead of stalling CI.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Configures and builds one CMake preset (default: release, in build/).
+# Configures and builds one CMake preset (default: release, in build/). ARCID_WERROR=ON in the
+# environment makes warnings errors (CI sets it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
 bash scripts/deps.sh
-cmake --preset "$preset" >/dev/null
+cmake --preset "$preset" -DARCID_WERROR="${ARCID_WERROR:-OFF}" >/dev/null
 cmake --build --preset "$preset" -j "$(nproc)"

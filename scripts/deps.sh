@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages arcid needs, skipping those already installed (so a second run
+# Installs the Debian 12 packages arcid needs (clang and its runtimes are for the sanitize preset
+# and the libFuzzer targets), skipping those already installed (so a second run
 # is fast). Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libceres-dev libboost-random-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin
+  clang libclang-rt-14-dev libomp-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

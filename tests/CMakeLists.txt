@@ -41,8 +41,15 @@ arcid_add_test(test_experiments
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp
   LIBS arcid::experiments)
+# Under ASan a fit is ~10× slower: 2000 trials make a run as long as 20000 in Release.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(kill_resume_trials 2000)
+else()
+  set(kill_resume_trials 20000)
+endif()
 add_test(NAME experiments.kill_resume
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_resume.sh $<TARGET_FILE:arcid>)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_resume.sh $<TARGET_FILE:arcid>
+          ${kill_resume_trials})
 set_tests_properties(experiments.kill_resume PROPERTIES PASS_REGULAR_EXPRESSION "byte-identical")
 if(ARCID_WITH_MPI)
   add_test(NAME experiments.mpi_two_ranks

@@ -20,7 +20,11 @@ std::string_view trim(std::string_view s) {
 std::optional<double> parse_double(std::string_view field) {
   field = trim(field);
   if (field.empty()) return std::nullopt;
-  if (field.front() == '+') field.remove_prefix(1);
+  // from_chars takes no leading '+'; allow one, but not a second sign after it ("+-5").
+  if (field.front() == '+') {
+    field.remove_prefix(1);
+    if (field.empty() || field.front() == '-' || field.front() == '+') return std::nullopt;
+  }
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
   if (ec != std::errc() || ptr != field.data() + field.size()) return std::nullopt;

@@ -6,6 +6,14 @@
 
 namespace arcid {
 
+double angle_between_lines(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));
+}
+
+double distance_to_line(const Eigen::Vector3d& p, const Axis3& line) {
+  return line.direction.normalized().cross(Eigen::Vector3d(p - line.point)).norm();
+}
+
 CommonNormal common_normal(const Axis3& first, const Axis3& second, double parallel_tolerance,
                            double intersect_tolerance) {
   const Eigen::Vector3d u = first.direction.normalized();

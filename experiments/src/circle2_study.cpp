@@ -23,7 +23,7 @@ void measure(const Circle2Fit& fit, const gen::Arc2Trial& t, const Eigen::Matrix
                           fit.circle.radius - t.truth.radius);
   r.center_error = e.head<2>().norm();
   r.radius_error = e[2];
-  r.q = mahalanobis_squared<3>(e, kcr);
+  compare_with_kcr<3>(e, kcr, r);
 }
 
 // Median wall time of one fit, over `repetitions` runs on one fixed noisy arc per cell.

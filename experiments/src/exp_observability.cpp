@@ -6,13 +6,14 @@
 // points maximise O, and that only the plane fit's 4th singular value vanishes.
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
+#include "arcid/experiments/kcr.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 #include "experiments_list.hpp"
+#include "identification_study.hpp"
 
 namespace arcid::exp {
 namespace {
@@ -59,7 +60,7 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   Study study;
   study.experiment = "observability";
   study.reproduces = "dissertation sec. 4.3 pose-set selection by the observability index";
-  study.q_dof = 6;
+  study.kcr_parameters = circle3_kcr_parameters();
   study.axis_metrics = true;
   study.methods = {"svd+geometric3d", "svd+projected:riemann"};
   for (const PoseSet& p : kPoseSets) study.scenarios.push_back({p.name, p.count, sigma, {}});
@@ -86,14 +87,7 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
           r.status = e.fit.summary.status;
           r.iterations = e.fit.summary.iterations;
           r.failed = !e.fit.summary.ok() || !e.axis.direction.allFinite();
-          if (r.failed) continue;
-          const Eigen::Vector3d u = e.axis.direction.normalized();
-          const Eigen::Vector3d v = t.true_stj.direction.normalized();
-          r.axis_angle_deg =
-              std::atan2(u.cross(v).norm(), std::abs(u.dot(v))) * 180.0 / std::numbers::pi;
-          r.axis_distance = u.cross(Eigen::Vector3d(t.ie.truth.center - e.axis.point)).norm();
-          r.center_error = (e.fit.circle.center - t.ie.truth.center).norm();
-          r.radius_error = e.fit.circle.radius - t.ie.truth.radius;
+          if (!r.failed) measure_axis_errors(e, t.ie, sigma, r);
         }
       });
   if (cfg.rank != 0) return;

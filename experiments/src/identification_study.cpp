@@ -42,15 +42,6 @@ std::vector<Pipeline> pipelines(const MethodSet& methods) {
   return out;
 }
 
-double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double c = std::abs(a.normalized().dot(b.normalized()));
-  return std::atan2(a.normalized().cross(b.normalized()).norm(), c) * kRadToDeg;
-}
-
-double point_to_line(const Eigen::Vector3d& p, const Axis3& line) {
-  return line.direction.normalized().cross(Eigen::Vector3d(p - line.point)).norm();
-}
-
 // Extra metrics, in this order (see the study's extra_metrics).
 enum Extra { uaj_angle, uaj_distance, a_error, uaj_stj_angle_error, n_extra };
 
@@ -62,21 +53,27 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
       !id.summary.ok() || !id.stj.axis.direction.allFinite() || !id.uaj.axis.direction.allFinite();
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
-  const Circle3& est = id.stj.fit.circle;
-  r.center_error = (est.center - t.ie.truth.center).norm();
-  r.radius_error = est.radius - t.ie.truth.radius;
-  r.q = mahalanobis_squared<6>(circle3_error(t.ie.truth, est),
-                               kcr_circle3(t.ie.truth, t.ie.true_points, sigma));
-  r.axis_angle_deg = line_angle_deg(id.stj.axis.direction, t.true_stj.direction);
-  r.axis_distance = point_to_line(t.ie.truth.center, id.stj.axis);
-  r.extra[uaj_angle] = line_angle_deg(id.uaj.axis.direction, t.true_uaj.direction);
-  r.extra[uaj_distance] = point_to_line(t.dp.truth.center, id.uaj.axis);
+  measure_axis_errors(id.stj, t.ie, sigma, r);
+  r.extra[uaj_angle] = angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kRadToDeg;
+  r.extra[uaj_distance] = distance_to_line(t.dp.truth.center, id.uaj.axis);
   r.extra[a_error] = std::abs(id.distance - std::abs(t.true_uaj_to_stj.a));
   const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kRadToDeg;
   r.extra[uaj_stj_angle_error] = std::abs(angle_as_lines - t.true_uaj_stj_angle_deg);
 }
 
 }  // namespace
+
+void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc, double sigma,
+                         TrialRecord& r) {
+  const Circle3& est = estimate.fit.circle;
+  r.center_error = (est.center - arc.truth.center).norm();
+  r.radius_error = est.radius - arc.truth.radius;
+  compare_with_kcr<6>(circle3_error(arc.truth, est), kcr_circle3(arc.truth, arc.true_points, sigma),
+                      r);
+  r.axis_angle_deg =
+      angle_between_lines(estimate.axis.direction, arc.true_axis.direction) * kRadToDeg;
+  r.axis_distance = distance_to_line(arc.truth.center, estimate.axis);
+}
 
 void run_identification_study(const std::string& experiment, const std::string& reproduces,
                               const gen::AnkleProtocolSpec& protocol, const RunConfig& cfg,
@@ -88,7 +85,7 @@ void run_identification_study(const std::string& experiment, const std::string& 
   Study study;
   study.experiment = experiment;
   study.reproduces = reproduces;
-  study.q_dof = 6;
+  study.kcr_parameters = circle3_kcr_parameters();
   study.axis_metrics = true;
   study.extra_metrics = {"uaj_angle_deg", "uaj_distance", "a_error", "uaj_stj_angle_error_deg"};
   const std::vector<double> sigmas{gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer};

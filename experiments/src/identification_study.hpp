@@ -8,9 +8,18 @@
 #include <string>
 
 #include "arcid/experiments/experiment.hpp"
+#include "arcid/experiments/records.hpp"
+#include "arcid/fitters/axis.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 
 namespace arcid::exp {
+
+// The errors of one axis estimate from the noisy `arc` about its true axis: centre and radius
+// error, q and the per-parameter KCR ratios of the circle (noise σ per coordinate), the axis
+// angle (degrees) and the distance of the true centre from the estimated axis. Leaves the
+// status, iterations and failure flag to the caller.
+void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc, double sigma,
+                         TrialRecord& r);
 
 void run_identification_study(const std::string& experiment, const std::string& reproduces,
                               const gen::AnkleProtocolSpec& protocol, const RunConfig& cfg,

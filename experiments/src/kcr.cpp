@@ -72,6 +72,10 @@ Eigen::Matrix<double, 6, 1> circle3_error(const Circle3& truth, const Circle3& e
   return e;
 }
 
+std::vector<std::string> circle3_kcr_parameters() {
+  return {"c_e1", "c_e2", "c_n", "w1", "w2", "R"};
+}
+
 template <int N>
 double mahalanobis_squared(const Eigen::Matrix<double, N, 1>& e,
                            const Eigen::Matrix<double, N, N>& K) {
@@ -83,5 +87,18 @@ double mahalanobis_squared(const Eigen::Matrix<double, N, 1>& e,
 template double mahalanobis_squared<3>(const Eigen::Vector3d&, const Eigen::Matrix3d&);
 template double mahalanobis_squared<6>(const Eigen::Matrix<double, 6, 1>&,
                                        const Eigen::Matrix<double, 6, 6>&);
+
+template <int N>
+void compare_with_kcr(const Eigen::Matrix<double, N, 1>& e, const Eigen::Matrix<double, N, N>& K,
+                      TrialRecord& r) {
+  static_assert(N <= kMaxKcrParameters);
+  r.q = mahalanobis_squared<N>(e, K);
+  if (!std::isfinite(r.q)) return;
+  for (int k = 0; k < N; ++k) r.kcr_ratio[static_cast<std::size_t>(k)] = e[k] * e[k] / K(k, k);
+}
+
+template void compare_with_kcr<3>(const Eigen::Vector3d&, const Eigen::Matrix3d&, TrialRecord&);
+template void compare_with_kcr<6>(const Eigen::Matrix<double, 6, 1>&,
+                                  const Eigen::Matrix<double, 6, 6>&, TrialRecord&);
 
 }  // namespace arcid::exp

@@ -8,6 +8,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n
                                   int n_methods, std::size_t n_extra) {
   struct Columns {
     std::vector<double> center, radius, abs_radius, q, angle, distance;
+    std::array<std::vector<double>, kMaxKcrParameters> kcr_ratio;
     std::vector<std::vector<double>> extra;
     int trials = 0, failures = 0;
     double iterations = 0.0;
@@ -31,6 +32,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n
     keep(c.q, r.q);
     keep(c.angle, r.axis_angle_deg);
     keep(c.distance, r.axis_distance);
+    for (int k = 0; k < kMaxKcrParameters; ++k) keep(c.kcr_ratio[k], r.kcr_ratio[k]);
     for (std::size_t k = 0; k < n_extra && k < r.extra.size(); ++k) keep(c.extra[k], r.extra[k]);
   }
   std::vector<SummaryRow> rows;
@@ -50,6 +52,7 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n
       row.q = describe(c.q);
       row.axis_angle_deg = describe(c.angle);
       row.axis_distance = describe(c.distance);
+      for (int k = 0; k < kMaxKcrParameters; ++k) row.kcr_ratio[k] = describe(c.kcr_ratio[k]);
       for (const auto& e : c.extra) row.extra.push_back(describe(e));
       rows.push_back(std::move(row));
     }

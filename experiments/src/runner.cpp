@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "arcid/experiments/output.hpp"
@@ -119,7 +120,7 @@ std::uint64_t study_fingerprint(const Study& study, std::int64_t trials, const R
 
 // Unit file: magic, fingerprint, record count, then the records field by field. Written and read
 // on the same kind of machine (native byte order), as a run's scratch state.
-constexpr char kUnitMagic[8] = {'A', 'R', 'C', 'I', 'D', 'U', '1', '\n'};
+constexpr char kUnitMagic[8] = {'A', 'R', 'C', 'I', 'D', 'U', '2', '\n'};
 
 template <typename T>
 void put(std::string& out, const T& v) {
@@ -149,6 +150,7 @@ std::string encode_unit(std::uint64_t fingerprint, std::span<const TrialRecord> 
       put(out, v);
     }
     put(out, static_cast<std::uint64_t>(r.extra.size()));
+    for (const double v : r.kcr_ratio) put(out, v);
     for (const double v : r.extra) put(out, v);
   }
   return out;
@@ -176,6 +178,9 @@ bool decode_unit(const std::string& in, std::uint64_t fingerprint, std::span<Tri
     }
     r.status = static_cast<FitStatus>(status);
     r.failed = failed != 0;
+    for (double& v : r.kcr_ratio) {
+      if (!get(in, pos, v)) return false;
+    }
     r.extra.resize(n_extra);
     for (double& v : r.extra) {
       if (!get(in, pos, v)) return false;
@@ -210,6 +215,10 @@ void install_stop_handler() {
 
 std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, const RunConfig& cfg,
                                     const TrialFunction& fn) {
+  if (study.q_dof() > kMaxKcrParameters) {
+    throw std::invalid_argument("a study's KCR bound has at most " +
+                                std::to_string(kMaxKcrParameters) + " parameters");
+  }
   const auto n_methods = static_cast<std::int64_t>(study.methods.size());
   const auto n_scenarios = static_cast<std::int64_t>(study.scenarios.size());
   const std::int64_t unit_size = std::max(1, cfg.unit_size);
@@ -319,13 +328,17 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
         "q_mean_ratio", "se_q_mean_ratio", "q_median_ratio", "se_q_median_ratio"}) {
     header.emplace_back(h);
   }
+  for (const std::string& p : study.kcr_parameters) {
+    header.push_back("mse_kcr_" + p);
+    header.push_back("se_mse_kcr_" + p);
+  }
   if (study.axis_metrics) {
     stats_columns(header, "axis_angle_deg");
     stats_columns(header, "axis_distance");
   }
   for (const auto& e : study.extra_metrics) stats_columns(header, e);
   CsvTable t(header);
-  const double q_median = chi_squared_median(study.q_dof);
+  const double q_median = chi_squared_median(study.q_dof());
   for (const SummaryRow& r : rows) {
     const Scenario& s = study.scenarios[static_cast<std::size_t>(r.scenario)];
     t.add(s.name)
@@ -339,9 +352,12 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
     t.add(r.center_error.rms);
     t.add(r.abs_radius_error.median).add(r.abs_radius_error.se_median);
     t.add(r.radius_error.mean).add(r.radius_error.se_mean).add(r.radius_error.median);
-    t.add(study.q_dof);
-    t.add(r.q.mean / study.q_dof).add(r.q.se_mean / study.q_dof);
+    t.add(study.q_dof());
+    t.add(r.q.mean / study.q_dof()).add(r.q.se_mean / study.q_dof());
     t.add(r.q.median / q_median).add(r.q.se_median / q_median);
+    for (std::size_t k = 0; k < study.kcr_parameters.size(); ++k) {
+      t.add(r.kcr_ratio[k].mean).add(r.kcr_ratio[k].se_mean);
+    }
     if (study.axis_metrics) {
       add_stats(t, r.axis_angle_deg);
       add_stats(t, r.axis_distance);
@@ -386,7 +402,7 @@ void write_study(const Study& study, const std::vector<TrialRecord>& records, st
   write_manifest(dir, study.experiment, study.reproduces, cfg, trials,
                  {{"scenarios", study.scenarios.size()},
                   {"methods", study.methods},
-                  {"q_dof", study.q_dof},
+                  {"q_dof", study.q_dof()},
                   {"options", study.options}},
                  {"trials.csv", "summary.csv"}, wall_seconds);
   std::filesystem::remove_all(cfg.out / ".units");

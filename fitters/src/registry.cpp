@@ -103,6 +103,14 @@ Circle3Fit geometric3d_circle3(Points3 points, PlaneFitFn plane_fit, const Circl
   return fit_circle3_geometric3d(points, {.plane_fit = plane_fit});
 }
 
+// The first method of `methods` with that name, or nullptr.
+template <typename Method>
+const Method* find_by_name(std::string_view name, std::span<const Method> methods) {
+  const auto it =
+      std::find_if(methods.begin(), methods.end(), [&](const Method& m) { return m.name == name; });
+  return it == methods.end() ? nullptr : &*it;
+}
+
 }  // namespace
 
 std::string_view to_string(MethodFamily family) {
@@ -121,19 +129,13 @@ std::span<const Circle2Method> circle2_methods() { return kCircle2Methods; }
 
 const Circle2Method* find_circle2_method(std::string_view name,
                                          std::span<const Circle2Method> methods) {
-  for (const auto& m : methods) {
-    if (m.name == name) return &m;
-  }
-  return nullptr;
+  return find_by_name(name, methods);
 }
 
 std::span<const PlaneMethod> plane_methods() { return kPlaneMethods; }
 
 const PlaneMethod* find_plane_method(std::string_view name, std::span<const PlaneMethod> methods) {
-  for (const auto& m : methods) {
-    if (m.name == name) return &m;
-  }
-  return nullptr;
+  return find_by_name(name, methods);
 }
 
 std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> circle2) {
@@ -159,10 +161,7 @@ std::span<const Circle3Method> circle3_methods() {
 
 const Circle3Method* find_circle3_method(std::string_view name,
                                          std::span<const Circle3Method> methods) {
-  for (const auto& m : methods) {
-    if (m.name == name) return &m;
-  }
-  return nullptr;
+  return find_by_name(name, methods);
 }
 
 }  // namespace arcid

@@ -52,8 +52,8 @@ AnkleTrial make_ankle_trial(const AnkleModel& model, const AnkleProtocolSpec& sp
   trial.true_uaj = model.uaj();
   trial.true_stj = model.stj(spec.ie_arc_dp_deg);
   trial.true_uaj_to_stj = model.uaj_to_stj(spec.ie_arc_dp_deg);
-  const Eigen::Vector3d u = trial.true_uaj.direction, v = trial.true_stj.direction;
-  trial.true_uaj_stj_angle_deg = std::atan2(u.cross(v).norm(), std::abs(u.dot(v))) / kRadPerDeg;
+  trial.true_uaj_stj_angle_deg =
+      angle_between_lines(trial.true_uaj.direction, trial.true_stj.direction) / kRadPerDeg;
   trial.true_marker_in_foot = model.marker_in_foot();
   trial.dp = marker_arc(model, trial.true_uaj, spec.dp_range, spec.dp_count, spec.spacing, noise,
                         engine, [&](double dp) {

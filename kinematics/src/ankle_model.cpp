@@ -12,11 +12,6 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 const DhFrame kKneeFrame{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
                          Eigen::Vector3d::UnitZ()};
 
-double line_angle_deg(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  // Angle between lines (not vectors): in [0°, 90°]; atan2 keeps accuracy near 0 and 90°.
-  return std::atan2(u.cross(v).norm(), std::abs(u.dot(v))) / kRadPerDeg;
-}
-
 // The right-foot chain built from the axis lines (KINEMATICS.md 1.4): the knee row to the UAJ,
 // the UAJ row to the STJ, the STJ row to the D-H foot frame at P_f (α = 0), and a tool transform
 // to the foot frame (origin P_f, parallel to the shank frame at standing).
@@ -114,11 +109,11 @@ DhParameters AnkleModel::uaj_to_stj(double dp_deg) const {
 }
 
 double AnkleModel::knee_uaj_angle_deg() const {
-  return line_angle_deg(Eigen::Vector3d::UnitZ(), uaj().direction);
+  return angle_between_lines(Eigen::Vector3d::UnitZ(), uaj().direction) / kRadPerDeg;
 }
 
 double AnkleModel::uaj_stj_angle_deg() const {
-  return line_angle_deg(uaj().direction, stj(0.0).direction);
+  return angle_between_lines(uaj().direction, stj(0.0).direction) / kRadPerDeg;
 }
 
 RollPitchYaw AnkleModel::foot_rpy_deg(const AnkleAngles& angles) const {

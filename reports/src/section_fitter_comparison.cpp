@@ -48,7 +48,8 @@ void render_fitter_comparison(const SectionContext& ctx) {
       "Gaussian noise σ = 0.06 on each coordinate (the seed gives no radius or point count; "
       "R = 1 and N ∈ {20, 50, 100} are our choice). Criteria as in the seed: the distance between "
       "estimated and true centre, the radius difference, and execution time; added here: the "
-      "KCR-normalised error q (mean/3 and median/2.366 are 1 for an efficient estimator), the "
+      "KCR-normalised error q (mean/3 and median/2.366 are 1 for an efficient estimator) and per "
+      "parameter the mean squared error over its KCR variance (1 for an efficient estimator), the "
       "failure rate and the radius bias. The seed reports no numbers, only its conclusion that "
       "the Riemann-sphere fit was the most accurate and fast.");
   std::vector<std::string> findings;
@@ -65,14 +66,17 @@ void render_fitter_comparison(const SectionContext& ctx) {
                   summary.number(r, "se_median_radius_error")),
            fmt_se(summary.number(r, "bias_radius"), summary.number(r, "se_bias_radius")),
            fmt_se(summary.number(r, "q_median_ratio"), summary.number(r, "se_q_median_ratio")),
-           fmt(summary.number(r, "q_mean_ratio")), fmt(summary.number(r, "failure_rate")),
-           fmt(summary.number(r, "mean_iterations")),
+           fmt(summary.number(r, "q_mean_ratio")),
+           fmt(summary.number(r, "mse_kcr_a")) + " · " + fmt(summary.number(r, "mse_kcr_b")) +
+               " · " + fmt(summary.number(r, "mse_kcr_R")),
+           fmt(summary.number(r, "failure_rate")), fmt(summary.number(r, "mean_iterations")),
            it == ns.end() ? "—" : fmt(it->second / 1000.0)});
     }
     const std::string n = summary.at(rows.front(), "n_points");
     ctx.doc.table(
         {"method", "median centre distance", "median abs ΔR", "mean ΔR (bias)", "median q / 2.366",
-         "mean q / 3", "failure rate", "mean iterations", "median time (µs)"},
+         "mean q / 3", "MSE/KCR of a · b · R", "failure rate", "mean iterations",
+         "median time (µs)"},
         table,
         "N = " + n + " (" + summary.at(rows.front(), "trials") + " trials; ± one standard error).");
     const auto by_centre = ranking(summary, rows, "median_center_error");

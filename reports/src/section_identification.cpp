@@ -1,6 +1,7 @@
 // Report sections of identification-simulated (Fig. 5) and identification-experimental (Fig. 6).
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "sections.hpp"
 
@@ -89,28 +90,81 @@ void render_observability(const SectionContext& ctx) {
                 rows,
                 "Observability of the identification Jacobians (unscaled, at the true "
                 "circle) over pose sets of the IE arc, and the axis error they give.");
-  // The seed's finding, checked: rank 3 of 4 for the plane fit, and the best O4 set.
-  std::string best;
-  double best_o4 = -1;
+  // The seed's finding, checked: rank 3 of 4 for the plane fit, the best O4 set, and whether a
+  // larger O4 goes with a smaller axis error (Spearman's rank correlation over the pose sets).
+  struct SetResult {
+    std::string name;
+    double o4, angle;
+  };
+  std::vector<SetResult> sets;
   bool plane_rank3 = true;
   for (std::size_t r = 0; r < o.rows(); ++r) {
     if (o.at(r, "jacobian") != "plane") continue;
     plane_rank3 = plane_rank3 && o.at(r, "rank") == "3";
-    if (o.number(r, "o4") > best_o4) {
-      best_o4 = o.number(r, "o4");
-      best = o.at(r, "pose_set");
-    }
+    sets.push_back({o.at(r, "pose_set"), o.number(r, "o4"),
+                    cell(s, o.at(r, "pose_set"), "svd+geometric3d", "median_axis_angle_deg")});
   }
   ctx.doc.heading(3, "Finding");
-  ctx.doc.bullets(
-      {std::string("Plane fit Jacobian: ") +
-           (plane_rank3 ? "rank 3 of 4 for every pose set: only the 4th singular value vanishes "
-                          "(the scale gauge of (A, B, C, D)), as the seed found."
-                        : "NOT rank 3 for every pose set (see the table)."),
-       "Largest O4 of the plane Jacobian: " + best +
-           ". The seed's finding that many equally distributed points maximise O is checked "
-           "against the rows above, and the Monte Carlo column shows whether a larger O gives a "
-           "smaller axis error."});
+  if (sets.empty()) {
+    ctx.doc.paragraph("observability.csv has no plane-Jacobian rows.");
+    return;
+  }
+  const auto best = [&](auto better) {
+    return *std::min_element(sets.begin(), sets.end(), better);
+  };
+  const SetResult max_o4 = best([](const auto& a, const auto& b) { return a.o4 > b.o4; });
+  const SetResult min_error = best([](const auto& a, const auto& b) { return a.angle < b.angle; });
+  const auto ranks = [&](auto key) {
+    std::vector<std::size_t> order(sets.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(sets[a]) < key(sets[b]); });
+    std::vector<double> rank(sets.size());
+    for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<double>(k);
+    return rank;
+  };
+  const auto o4_rank = ranks([](const SetResult& x) { return x.o4; });
+  const auto angle_rank = ranks([](const SetResult& x) { return x.angle; });
+  double d2 = 0.0;
+  for (std::size_t k = 0; k < sets.size(); ++k) d2 += std::pow(o4_rank[k] - angle_rank[k], 2);
+  const double n = static_cast<double>(sets.size());
+  const double spearman = 1.0 - 6.0 * d2 / (n * (n * n - 1.0));
+  std::vector<std::string> findings{
+      std::string("Plane fit Jacobian: ") +
+          (plane_rank3 ? "rank 3 of 4 for every pose set: only the 4th singular value vanishes "
+                         "(the scale gauge of (A, B, C, D)), as the seed found."
+                       : "NOT rank 3 for every pose set (see the table)."),
+      "Largest O4 of the plane Jacobian: " + max_o4.name + " (" + fmt(max_o4.o4) +
+          "); smallest median STJ angle error: " + min_error.name + " (" + fmt(min_error.angle) +
+          "°). Spearman rank correlation of O4 with the axis error over the " +
+          std::to_string(sets.size()) + " pose sets: " + fmt(spearman) +
+          " (−1: a larger O4 always gives a smaller error)."};
+  const auto find_set = [&](const std::string& name) {
+    return std::find_if(sets.begin(), sets.end(), [&](const auto& x) { return x.name == name; });
+  };
+  const auto equal = find_set("equal_41_full"), clustered = find_set("clustered_ends_41");
+  if (equal != sets.end() && clustered != sets.end()) {
+    std::string text =
+        "Equally spaced vs clustered at the ends (41 points over the same range): O4 " +
+        fmt(equal->o4) + " vs " + fmt(clustered->o4) + ", median axis error " + fmt(equal->angle) +
+        "° vs " + fmt(clustered->angle) + "°. ";
+    if (clustered->o4 > equal->o4) {
+      const auto equal_rank = sets.size() - static_cast<std::size_t>(o4_rank[equal - sets.begin()]);
+      text +=
+          "The seed's statement that many EQUALLY DISTRIBUTED points maximise O is not "
+          "reproduced: for a fixed range and count, poses pushed to the ends of the range give "
+          "the larger O4 (the information about a circle's centre grows with the spread of "
+          "the points about their mean angle, as in optimal experiment design)";
+      text += clustered->angle < equal->angle ? " and the smaller axis error. "
+                                              : ", though not a smaller axis error. ";
+      text += "Equal spacing ranks " + std::to_string(equal_rank) + " of " +
+              std::to_string(sets.size()) + " by O4.";
+    } else {
+      text += "Equal spacing gives the larger O4, as the seed found.";
+    }
+    findings.push_back(text);
+  }
+  ctx.doc.bullets(findings);
 }
 
 }  // namespace arcid::reports

@@ -44,6 +44,8 @@ TEST(Csv, NamesTheLineOfAMalformedRow) {
   EXPECT_EQ(error_line("1,2\nx,y\n", 2), 2);  // a header is only allowed first
   EXPECT_EQ(error_line("1,,2\n", 2), 1);
   EXPECT_EQ(error_line("1,2,\n", 2), 1);
+  EXPECT_EQ(error_line("1,+-2\n", 2), 1);  // one sign only
+  EXPECT_EQ(error_line("1,+\n", 2), 1);
 }
 
 TEST(Csv, MessageNamesSourceAndLine) {

@@ -3,9 +3,10 @@
 # with --resume writes trials.csv and summary.csv byte-identical to an uninterrupted run.
 set -euo pipefail
 arcid="$1"
+trials="${2:-20000}"  # long enough a run to be killed in the middle (fewer under ASan)
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-args=(run fitter-comparison --trials 20000 --seed 11 --threads 2 --methods hyper,kasa,taubin)
+args=(run fitter-comparison --trials "$trials" --seed 11 --threads 2 --methods hyper,kasa,taubin)
 start=$(date +%s%N)
 "$arcid" "${args[@]}" --out "$work/ref" 2>/dev/null
 duration_us=$(( ($(date +%s%N) - start) / 1000 ))

@@ -57,16 +57,22 @@ TEST(Kcr2, MonteCarloOfAnEfficientFitAtSmallNoise) {
   const Eigen::Matrix2Xd exact = test::arc_points(truth, 0.5, 2 * pi / 3, 30);
   const double sigma = 1e-4;
   const Eigen::Matrix3d K = kcr_circle2(truth, exact, sigma);
+  // Per parameter, e_k²/KCR_kk ~ χ²₁ (sd √2): its mean has se 0.022, and ±0.1 is 4.5 of them.
   const int trials = 4000;
   double q_sum = 0.0;
+  Eigen::Array3d ratio_sum = Eigen::Array3d::Zero();
   for (int t = 0; t < trials; ++t) {
     const auto fit = fit_circle_hyper(test::add_noise(exact, sigma, 1000 + t));
     ASSERT_TRUE(fit.summary.ok());
     const Eigen::Vector3d e(fit.circle.center.x() - 1, fit.circle.center.y() - 2,
                             fit.circle.radius - 3);
-    q_sum += mahalanobis_squared<3>(e, K);
+    TrialRecord r;
+    compare_with_kcr<3>(e, K, r);
+    q_sum += r.q;
+    for (int k = 0; k < 3; ++k) ratio_sum[k] += r.kcr_ratio[static_cast<std::size_t>(k)];
   }
   EXPECT_NEAR(q_sum / trials, 3.0, 0.15);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(ratio_sum[k] / trials, 1.0, 0.1) << "parameter " << k;
 }
 
 TEST(Kcr3, InPlaneBlockIsThe2DBoundAndTheRestDecouples) {
@@ -111,14 +117,23 @@ TEST(Kcr3, MonteCarloOfTheMaximumLikelihoodFitAtSmallNoise) {
   const Circle3Method* ml = find_circle3_method("geometric3d");
   ASSERT_NE(plane, nullptr);
   ASSERT_NE(ml, nullptr);
+  // Per parameter, e_k²/KCR_kk ~ χ²₁: se of its mean √2/√1500 = 0.037, ±0.18 is 5 of them.
   const int trials = 1500;
   double q_sum = 0.0;
+  Eigen::Array<double, 6, 1> ratio_sum = Eigen::Array<double, 6, 1>::Zero();
   for (int t = 0; t < trials; ++t) {
     const Circle3Fit fit = ml->fit(test::add_noise(exact, sigma, 5000 + t), *plane);
     ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
-    q_sum += mahalanobis_squared<6>(circle3_error(truth, fit.circle), K);
+    TrialRecord r;
+    compare_with_kcr<6>(circle3_error(truth, fit.circle), K, r);
+    q_sum += r.q;
+    for (int k = 0; k < 6; ++k) ratio_sum[k] += r.kcr_ratio[static_cast<std::size_t>(k)];
   }
   EXPECT_NEAR(q_sum / trials, 6.0, 0.45);
+  const auto names = circle3_kcr_parameters();
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(ratio_sum[k] / trials, 1.0, 0.18) << names[static_cast<std::size_t>(k)];
+  }
 }
 
 TEST(Kcr3, ErrorVectorOfAKnownPerturbation) {

@@ -62,6 +62,7 @@ TEST(Summarize, FailuresExcludedAndCounted) {
     r.center_error = t + 1.0;
     r.radius_error = t % 2 ? -1.0 : 1.0;
     r.q = 3.0;
+    r.kcr_ratio[2] = 0.5 * t;
     records.push_back(r);
   }
   const auto rows = summarize(records, 1, 2, 0);
@@ -74,6 +75,9 @@ TEST(Summarize, FailuresExcludedAndCounted) {
   EXPECT_EQ(rows[1].failures, 1);
   EXPECT_EQ(rows[1].center_error.count, 1);
   EXPECT_DOUBLE_EQ(rows[1].radius_error.mean, -1.0);
+  EXPECT_DOUBLE_EQ(rows[0].kcr_ratio[2].mean, 0.5);  // trials 0 and 2: ratios 0 and 1
+  EXPECT_DOUBLE_EQ(rows[1].kcr_ratio[2].mean, 0.5);  // trial 1 only (trial 3 failed)
+  EXPECT_EQ(rows[0].kcr_ratio[0].count, 0);          // never set: NaN, not counted
 }
 
 }  // namespace

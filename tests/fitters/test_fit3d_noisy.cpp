@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "arcid/core/lines.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
 #include "arcs3.hpp"
@@ -54,7 +55,7 @@ std::vector<AxisErrors> run(std::span<const Circle3Method> methods, double span,
         errors[m].position.push_back(kNaN);
         continue;
       }
-      errors[m].direction.push_back(test::angle_modulo_sign(fit.circle.normal, truth.normal));
+      errors[m].direction.push_back(angle_between_lines(fit.circle.normal, truth.normal));
       const Eigen::Vector3d w = fit.circle.center - truth.center;
       errors[m].position.push_back((w - truth.normal * truth.normal.dot(w)).norm());
     }

@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "arcid/core/lines.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
 #include "arcs3.hpp"
@@ -55,7 +56,7 @@ void expect_circle(const Circle3Fit& fit, const Circle3& truth, double rel_tol, 
   const double tol = rel_tol * truth.radius;
   ARCID_EXPECT_NEAR(fit.circle.center, truth.center, tol);
   EXPECT_NEAR(fit.circle.radius, truth.radius, tol);
-  EXPECT_LE(test::angle_modulo_sign(fit.circle.normal, truth.normal), angle_tol);
+  EXPECT_LE(angle_between_lines(fit.circle.normal, truth.normal), angle_tol);
   EXPECT_NEAR(fit.circle.normal.norm(), 1.0, 1e-14);
   // The plane is the circle's: same normal, through the centre.
   EXPECT_NEAR(std::abs(fit.plane.normal.dot(fit.circle.normal)), 1.0, 1e-14);

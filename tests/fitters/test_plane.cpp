@@ -55,7 +55,9 @@ void expect_plane(const PlaneFit& fit, const Eigen::Vector3d& normal, double off
                   double angle_tol, double offset_tol) {
   ASSERT_EQ(fit.summary.status, FitStatus::ok) << fit.summary.message;
   const Plane3 truth = canonical_plane(normal, offset);
-  EXPECT_LE(std::acos(std::min(1.0, fit.plane.normal.dot(truth.normal))), angle_tol);
+  // atan2, not acos: acos(1 − ε) is already √(2ε) ≈ 1.5e-8, far above the tolerance.
+  const Eigen::Vector3d& n = fit.plane.normal;
+  EXPECT_LE(std::atan2(n.cross(truth.normal).norm(), n.dot(truth.normal)), angle_tol);
   EXPECT_NEAR(fit.plane.offset, truth.offset, offset_tol);
   EXPECT_NEAR(fit.plane.normal.norm(), 1.0, 1e-15);
 }

@@ -33,10 +33,4 @@ Circle3 random_circle3(boost::random::mt19937_64& engine) {
   return c;
 }
 
-double angle_modulo_sign(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d u = a.normalized();
-  const Eigen::Vector3d v = b.normalized();
-  return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));
-}
-
 }  // namespace arcid::test

@@ -18,7 +18,4 @@ Eigen::Matrix3Xd arc3_points(const Circle3& circle, double start, double span, i
 // log-uniform in [0.1, 1000].
 Circle3 random_circle3(boost::random::mt19937_64& engine);
 
-// Angle between two directions modulo sign, acos|a·b| (radians), computed stably via atan2.
-double angle_modulo_sign(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-
 }  // namespace arcid::test

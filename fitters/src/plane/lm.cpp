@@ -27,7 +27,6 @@ constexpr double kResidualRounding = 16.0 * std::numeric_limits<double>::epsilon
 PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
   return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
-    detail::PlaneKernelResult k;
     const double q_max = q.cwiseAbs().maxCoeff();
     Eigen::Vector4d p = detail::three_point_plane(q);
     Eigen::VectorXd d = detail::plane_distances(q, p);
@@ -75,13 +74,9 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
       }
       if (!accepted) converged = true;  // λ exhausted: no descent above rounding
     }
-    k.jacobian_rank =
-        analyze_jacobian(plane_jacobian(q, p), {.column_scaling = options.column_scaling}).rank;
-    k.abcd = p;
-    k.summary = converged ? fit_success("converged (Levenberg-Marquardt)", iterations, cost)
-                          : fit_success("iteration limit reached", iterations, cost,
-                                        FitStatus::max_iterations);
-    return k;
+    return detail::finish_iterative_plane(q, p, converged, "converged (Levenberg-Marquardt)",
+                                          iterations, cost,
+                                          {.column_scaling = options.column_scaling});
   });
 }
 

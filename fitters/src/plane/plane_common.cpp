@@ -23,4 +23,17 @@ Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vec
          abcd.head<3>().norm();
 }
 
+PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
+                                         const Eigen::Vector4d& abcd, bool converged,
+                                         std::string_view converged_message, int iterations,
+                                         double cost, const ObservabilityOptions& jacobian) {
+  PlaneKernelResult k;
+  k.jacobian_rank = analyze_jacobian(plane_jacobian(points, abcd), jacobian).rank;
+  k.abcd = abcd;
+  k.summary = converged ? fit_success(converged_message, iterations, cost)
+                        : fit_success("iteration limit reached", iterations, cost,
+                                      FitStatus::max_iterations);
+  return k;
+}
+
 }  // namespace arcid::detail

@@ -5,9 +5,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
+#include <string_view>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/points.hpp"
+#include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/plane_fit.hpp"
 
 namespace arcid::detail {
@@ -37,6 +39,14 @@ Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points);
 
 // The distances d_i of eq. 10 for (A, B, C, D) (any scale).
 Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd);
+
+// The result of an iterative plane kernel at its last iterate `abcd`: the rank of the
+// identification Jacobian there (analysed with `jacobian`), and ok with `converged_message`, or
+// max_iterations when it did not converge.
+PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
+                                         const Eigen::Vector4d& abcd, bool converged,
+                                         std::string_view converged_message, int iterations,
+                                         double cost, const ObservabilityOptions& jacobian);
 
 template <typename Kernel>
 PlaneFit run_plane_fit(Points3 points, Kernel&& kernel) {

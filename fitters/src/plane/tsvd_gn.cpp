@@ -19,7 +19,6 @@ constexpr int kMaxHalvings = 20;
 PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
   return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
-    detail::PlaneKernelResult k;
     Eigen::Vector4d p = detail::three_point_plane(q);
     Eigen::VectorXd d = detail::plane_distances(q, p);
     double cost = d.squaredNorm();
@@ -57,15 +56,10 @@ PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
       converged = !descended || t * step.norm() <= detail::kPlaneStepTolerance * p.norm() ||
                   cost <= detail::kPlaneExactCost;
     }
-    k.jacobian_rank = analyze_jacobian(plane_jacobian(q, p),
-                                       {.column_scaling = options.column_scaling,
-                                        .relative_rank_tolerance = options.relative_threshold})
-                          .rank;
-    k.abcd = p;
-    k.summary = converged ? fit_success("converged (Gauss-Newton, truncated SVD)", iterations, cost)
-                          : fit_success("iteration limit reached", iterations, cost,
-                                        FitStatus::max_iterations);
-    return k;
+    return detail::finish_iterative_plane(
+        q, p, converged, "converged (Gauss-Newton, truncated SVD)", iterations, cost,
+        {.column_scaling = options.column_scaling,
+         .relative_rank_tolerance = options.relative_threshold});
   });
 }
 

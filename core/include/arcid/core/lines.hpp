@@ -31,6 +31,13 @@ struct CommonNormal {
   double angle = 0.0;           // angle between the directions, [0, π] (not modulo sign)
 };
 
+// Angle between two lines with directions u and v (any length, sign ignored): radians in
+// [0, π/2]. atan2 keeps full accuracy near 0 and π/2, where acos/asin of a dot product lose it.
+double angle_between_lines(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
+
+// Distance of point p from a line (its direction need not be unit).
+double distance_to_line(const Eigen::Vector3d& p, const Axis3& line);
+
 // Relative tolerances: directions whose cross product is below `parallel_tolerance` are parallel;
 // lines closer than `intersect_tolerance` × (scale of the line points) intersect. For parallel
 // lines the common normal is not unique: the one through `first.point` is returned.

@@ -7,8 +7,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "arcid/core/types.hpp"
+#include "arcid/experiments/records.hpp"
 
 namespace arcid::exp {
 
@@ -37,10 +40,18 @@ Eigen::Matrix<double, 6, 6> kcr_circle3(const Circle3& truth, const Eigen::Matri
 // The error vector e of an estimate, with the estimate's normal sign aligned to the truth's
 // (an axis is a line: the normal's sign carries no information).
 Eigen::Matrix<double, 6, 1> circle3_error(const Circle3& truth, const Circle3& estimate);
+// Names of circle3_error's components, for Study::kcr_parameters: (c_e1, c_e2, c_n, w1, w2, R).
+std::vector<std::string> circle3_kcr_parameters();
 
 // q = eᵀ·K⁻¹·e; NaN when K is not positive definite.
 template <int N>
 double mahalanobis_squared(const Eigen::Matrix<double, N, 1>& e,
                            const Eigen::Matrix<double, N, N>& K);
+
+// Records both comparisons of one estimate's error e with its bound K: r.q = eᵀ·K⁻¹·e and, per
+// parameter, r.kcr_ratio[k] = e_k² / K_kk. All stay NaN when K is not positive definite.
+template <int N>
+void compare_with_kcr(const Eigen::Matrix<double, N, 1>& e, const Eigen::Matrix<double, N, N>& K,
+                      TrialRecord& r);
 
 }  // namespace arcid::exp

@@ -10,6 +10,7 @@
 // Experiments may add named extra metrics (e.g. D-H parameter errors).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -19,6 +20,15 @@
 #include "arcid/experiments/stats.hpp"
 
 namespace arcid::exp {
+
+// The most parameters a KCR bound of a study has (a circle in space: 6).
+inline constexpr int kMaxKcrParameters = 6;
+using KcrRatios = std::array<double, kMaxKcrParameters>;
+inline constexpr KcrRatios kNaNKcrRatios = [] {
+  KcrRatios a{};
+  a.fill(std::numeric_limits<double>::quiet_NaN());
+  return a;
+}();
 
 struct TrialRecord {
   int scenario = 0;  // index into the study's scenarios
@@ -34,6 +44,9 @@ struct TrialRecord {
   double q = kNaNd;
   double axis_angle_deg = kNaNd;
   double axis_distance = kNaNd;
+  // Per KCR parameter k (the study's kcr_parameters order): e_k² / KCR_kk. Its mean over
+  // trials is MSE_k / KCR_k, 1 for an efficient unbiased estimator. Unused entries stay NaN.
+  KcrRatios kcr_ratio = kNaNKcrRatios;
   std::vector<double> extra;  // experiment-specific metrics, in the study's extra_metrics order
 
   static constexpr double kNaNd = std::numeric_limits<double>::quiet_NaN();
@@ -54,6 +67,7 @@ struct SummaryRow {
   int failures = 0;
   double mean_iterations = 0.0;
   SampleStats center_error, radius_error, abs_radius_error, q, axis_angle_deg, axis_distance;
+  std::array<SampleStats, kMaxKcrParameters> kcr_ratio;
   std::vector<SampleStats> extra;
 };
 

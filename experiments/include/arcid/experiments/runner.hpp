@@ -61,7 +61,11 @@ struct Study {
   std::vector<Scenario> scenarios;
   std::vector<std::string> methods;
   std::vector<std::string> extra_metrics;
-  int q_dof = 3;              // 3: circle in the plane (a, b, R); 6: circle in space
+  // The parameters of the KCR bound, in the order of its error vector: (a, b, R) for a circle
+  // in the plane, kcr_circle3's frame components for a circle in space. q has one degree of
+  // freedom per parameter; summary.csv gets an mse_kcr_<name> column for each.
+  std::vector<std::string> kcr_parameters{"a", "b", "R"};
+  [[nodiscard]] int q_dof() const { return static_cast<int>(kcr_parameters.size()); }
   bool axis_metrics = false;  // write axis angle/distance columns
   nlohmann::ordered_json options = nlohmann::ordered_json::object();  // documented choices used
   std::string reproduces;  // the dissertation's table/figure, or "" for new studies
