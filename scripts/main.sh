@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds the Release configuration, measures how a run
-# scales over threads and MPI ranks, runs every experiment and writes the report
-# (out/report/index.html and out/report/report.md).
-#   bash scripts/main.sh            # the full run (about 10 minutes on 2 cores)
-#   bash scripts/main.sh --quick    # smoke-test sizes (about a minute)
+# scales over threads and MPI ranks, times every fitter (arcid-bench), runs every experiment and
+# writes the report (out/report/index.html and out/report/report.md).
+#   bash scripts/main.sh            # the full run (about 6 minutes on 2 cores after the build)
+#   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks (about a minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
+mkdir -p out
 bash scripts/measure_scaling.sh out >/dev/null
+bench=(--benchmark_out=out/bench.json --summary=out/bench.md --report_dir=out/benchmarks)
+[ "${1:-}" != "--quick" ] || bench+=(--benchmark_min_time=0.01)
+build/bin/arcid-bench "${bench[@]}" >/dev/null
 build/bin/arcid reproduce --out out "$@"

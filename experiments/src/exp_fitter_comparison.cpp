@@ -47,7 +47,7 @@ Experiment fitter_comparison_experiment() {
   return {"fitter-comparison",
           "dissertation sec. 4.3: comparison of the nine 2D circle fitters",
           "60° arc, σ = 0.06, R = 1, N ∈ {20, 50, 100}: centre distance, radius difference, time",
-          2000,
+          5000,
           150,
           &run};
 }

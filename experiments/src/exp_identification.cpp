@@ -36,7 +36,7 @@ Experiment identification_simulated_experiment() {
   return {"identification-simulated",
           "dissertation Fig. 5 (simulated identification)",
           "ankle protocol 66 DP + 41 IE points, σ 0.04 and 0.4 mm: linear vs nonlinear vs ML",
-          300,
+          3000,
           20,
           &run_simulated};
 }
@@ -45,7 +45,7 @@ Experiment identification_experimental_experiment() {
   return {"identification-experimental",
           "dissertation Fig. 6 (experimental protocol, simulated on the model)",
           "13 DP + 12 IE positions, σ 0.04 and 0.4 mm: the gap between methods widens",
-          300,
+          3000,
           20,
           &run_experimental};
 }

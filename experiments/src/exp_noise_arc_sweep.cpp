@@ -54,7 +54,7 @@ Experiment noise_arc_sweep_experiment() {
   return {"noise-arc-sweep",
           "new: accuracy relative to KCR over σ/R × arc span × N",
           "σ/R 1e-3..1e-1 × arc 10°..360° × N ∈ {20, 100}, every 2D fitter",
-          200,
+          500,
           20,
           &run};
 }

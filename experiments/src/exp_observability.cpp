@@ -119,7 +119,7 @@ Experiment observability_experiment() {
   return {"observability",
           "dissertation sec. 4.3 pose-set selection by the observability index",
           "O1-O5 of the plane and centre Jacobians over pose sets, and the axis error they give",
-          400,
+          3000,
           30,
           &run};
 }
