@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "arcid/core/lines.hpp"
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
 #include "arcid/fitters/axis.hpp"
@@ -86,11 +87,6 @@ gen::Arc3Trial make_input3(int n) {
   spec.n = n;
   gen::Engine engine = gen::trial_engine(2026, 3000 + static_cast<std::uint64_t>(n), 0);
   return gen::make_arc3_trial(spec, gen::NoiseModel::gaussian(kScenarios2[0].sigma), engine);
-}
-
-// Angle between two lines (rad), accurate for small angles (atan2, not acos).
-double line_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), std::abs(a.dot(b)));
 }
 
 void register_circle2() {
@@ -153,7 +149,7 @@ void register_plane() {
           state.SkipWithError(std::string(to_string(fit.summary.status)).c_str());
           return;
         }
-        state.counters["normal_error"] = line_angle(fit.plane.normal, input.truth.normal);
+        state.counters["normal_error"] = angle_between_lines(fit.plane.normal, input.truth.normal);
         state.counters["iterations"] = fit.summary.iterations;
         state.SetItemsProcessed(state.iterations() * n);
       });
@@ -184,7 +180,7 @@ void register_circle3() {
           return;
         }
         state.counters["center_error"] = (fit.circle.center - input.truth.center).norm();
-        state.counters["normal_error"] = line_angle(fit.circle.normal, input.truth.normal);
+        state.counters["normal_error"] = angle_between_lines(fit.circle.normal, input.truth.normal);
         state.counters["iterations"] = fit.summary.iterations;
         state.SetItemsProcessed(state.iterations() * n);
       });
@@ -212,9 +208,9 @@ void register_identify() {
       return;
     }
     state.counters["uaj_angle_error_deg"] =
-        line_angle(id.uaj.axis.direction, trial.true_uaj.direction) / kDeg;
+        angle_between_lines(id.uaj.axis.direction, trial.true_uaj.direction) / kDeg;
     state.counters["stj_angle_error_deg"] =
-        line_angle(id.stj.axis.direction, trial.true_stj.direction) / kDeg;
+        angle_between_lines(id.stj.axis.direction, trial.true_stj.direction) / kDeg;
     state.counters["a_error_mm"] = std::abs(id.distance - std::abs(trial.true_uaj_to_stj.a));
     state.counters["iterations"] = id.uaj.fit.summary.iterations + id.stj.fit.summary.iterations;
     state.SetItemsProcessed(state.iterations() * (protocol.dp_count + protocol.ie_count));

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "arcid/core/lines.hpp"
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/generators/engine.hpp"
 
@@ -101,11 +102,6 @@ Expectation with_normal(Expectation e, double normal_tolerance) {
 bool is_status(Expected e) {
   return e == Expected::too_few_points || e == Expected::non_finite_input ||
          e == Expected::degenerate_input;
-}
-
-// Angle between two directions modulo sign.
-double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), std::abs(a.dot(b)));
 }
 
 bool all_finite(const Circle2& c) { return c.center.allFinite() && std::isfinite(c.radius); }
@@ -613,7 +609,7 @@ Verdict judge(const AdversarialCase3& c, const Expectation& e, const Circle3Fit&
       truth_cost = circle_cost(c.truth);
       v.center_error = (fit.circle.center - c.truth.center).stableNorm();
       v.radius_error = fit.circle.radius - c.truth.radius;
-      v.normal_error = angle_between(fit.circle.normal, c.truth.normal);
+      v.normal_error = angle_between_lines(fit.circle.normal, c.truth.normal);
       const Expectation& t =
           e.outcome == Expected::correct || e.outcome == Expected::correct_or_fail ? e : c.circle;
       v.checked = t.radius_tolerance > 0;
@@ -635,7 +631,7 @@ Verdict judge(const AdversarialCase3& c, const Expectation& e, const PlaneFit& f
     v.rms_distance =
         std::sqrt(((n.transpose() * c.points).array() - fit.plane.offset).square().mean());
     if (c.plane_truth.normal.allFinite()) {
-      v.normal_error = angle_between(n, c.plane_truth.normal);
+      v.normal_error = angle_between_lines(n, c.plane_truth.normal);
       // The planes' separation at the data: the fitted plane's distance from the point of the
       // true plane nearest the centroid (the offsets themselves differ by the normal's tilt
       // times the data's distance from the origin).
