@@ -3,7 +3,7 @@
 # scales over threads and MPI ranks, times every fitter (arcid-bench), runs every experiment and
 # writes the report (out/report/index.html and out/report/report.md).
 #   bash scripts/main.sh            # the full run (about 6 minutes on 2 cores after the build)
-#   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks (about a minute)
+#   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
