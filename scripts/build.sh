@@ -5,5 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
 bash scripts/deps.sh
-cmake --preset "$preset" -DARCID_WERROR="${ARCID_WERROR:-OFF}" >/dev/null
+# ccache, where installed, makes rebuilds in fresh clones and worktrees cheap; it is optional.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake --preset "$preset" -DARCID_WERROR="${ARCID_WERROR:-OFF}" "${launcher[@]}" >/dev/null
 cmake --build --preset "$preset" -j "$(nproc)"
