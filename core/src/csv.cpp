@@ -1,47 +1,18 @@
 #include "arcid/core/csv.hpp"
 
-#include <charconv>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <string_view>
 #include <vector>
+
+#include "text_fields.hpp"
 
 namespace arcid {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::optional<double> parse_double(std::string_view field) {
-  field = trim(field);
-  if (field.empty()) return std::nullopt;
-  // from_chars takes no leading '+'; allow one, but not a second sign after it ("+-5").
-  if (field.front() == '+') {
-    field.remove_prefix(1);
-    if (field.empty() || field.front() == '-' || field.front() == '+') return std::nullopt;
-  }
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (ec != std::errc() || ptr != field.data() + field.size()) return std::nullopt;
-  return value;
-}
-
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
+using detail::parse_double;
+using detail::split_fields;
+using detail::trim;
 
 template <int Dims>
 Eigen::Matrix<double, Dims, Eigen::Dynamic> read_file(const std::string& path) {

@@ -1,0 +1,85 @@
+// The joint-axis family of the registry (axis_method.hpp).
+#include <algorithm>
+
+#include "arcid/fitters/axis/arc.hpp"
+#include "arcid/fitters/axis/att.hpp"
+#include "arcid/fitters/axis/bcls.hpp"
+#include "arcid/fitters/axis/geometric_axis.hpp"
+#include "arcid/fitters/axis/gl.hpp"
+#include "arcid/fitters/axis/mfha.hpp"
+#include "arcid/fitters/axis/sara.hpp"
+#include "arcid/fitters/axis/two_axis_fit.hpp"
+#include "arcid/fitters/axis_method.hpp"
+
+namespace arcid {
+namespace {
+
+// Adapts fit_axis_<name>(input[, options = {}]) to the registry's function pointer.
+template <auto Fit>
+AxisFit with_defaults(const AxisInput& input, const AxisMethod&) {
+  if constexpr (requires { Fit(input, {}); }) {
+    return Fit(input, {});
+  } else {
+    return Fit(input);
+  }
+}
+
+AxisFit arc_method(const AxisInput& input, const AxisMethod& method) {
+  return fit_axis_arc(input, *method.plane, *method.circle);
+}
+
+}  // namespace
+
+double AxisFit::diagnostic(std::string_view name) const {
+  const auto it = std::find_if(diagnostics.begin(), diagnostics.end(),
+                               [&](const AxisDiagnostic& d) { return d.name == name; });
+  return it == diagnostics.end() ? kNaN : it->value;
+}
+
+std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
+                                          std::span<const Circle3Method> circle3) {
+  using F = MethodFamily;
+  std::vector<AxisMethod> methods{
+      {"gl", F::algebraic, 1, false, 1, "Gamage & Lasenby 2002, J Biomech 35:87, eqs. 5-8 (hinge)",
+       &with_defaults<fit_axis_gl>},
+      {"bcls", F::iterative, 1, false, 1,
+       "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)",
+       &with_defaults<fit_axis_bcls>},
+      {"geometric-axis", F::geometric, 1, false, 1,
+       "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)",
+       &with_defaults<fit_axis_geometric>},
+      {"sara", F::algebraic, 3, true, 1, "Ehrig et al. 2007, J Biomech 40:2150, eq. 2 (SARA)",
+       &with_defaults<fit_axis_sara>},
+      {"att", F::algebraic, 3, true, 1,
+       "Ehrig et al. 2007, J Biomech 40:2150 (axis transformation technique)",
+       &with_defaults<fit_axis_att>},
+      {"mfha", F::algebraic, 3, true, 1,
+       "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))",
+       &with_defaults<fit_axis_mfha>},
+      {"two-axis", F::geometric, 3, true, 2,
+       "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)",
+       &with_defaults<fit_axis_two_axis>},
+  };
+  for (const auto& p : planes) {
+    for (const auto& c : circle3) {
+      methods.push_back({"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
+                         "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
+                         &arc_method, &p, &c});
+    }
+  }
+  return methods;
+}
+
+std::span<const AxisMethod> axis_methods() {
+  static const std::vector<AxisMethod> methods =
+      make_axis_methods(plane_methods(), circle3_methods());
+  return methods;
+}
+
+const AxisMethod* find_axis_method(std::string_view name, std::span<const AxisMethod> methods) {
+  const auto it = std::find_if(methods.begin(), methods.end(),
+                               [&](const AxisMethod& m) { return m.name == name; });
+  return it == methods.end() ? nullptr : &*it;
+}
+
+}  // namespace arcid
