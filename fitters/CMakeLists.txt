@@ -25,5 +25,18 @@ arcid_add_module(fitters
     src/circle3/geometric3d.cpp
     src/observability.cpp
     src/axis.cpp
+    src/rigid_fit.cpp
+    src/axis/axis_data.cpp
+    src/axis/sphere_system.cpp
+    src/axis/symmetric_axis.cpp
+    src/axis/gl.cpp
+    src/axis/bcls.cpp
+    src/axis/geometric_axis.cpp
+    src/axis/sara.cpp
+    src/axis/att.cpp
+    src/axis/mfha.cpp
+    src/axis/two_axis_fit.cpp
+    src/axis/arc.cpp
+    src/axis/axis_methods.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS Ceres::ceres)

@@ -1,0 +1,27 @@
+#pragma once
+#include <numbers>
+
+#include "arcid/fitters/axis_method.hpp"
+
+namespace arcid {
+
+struct MfhaOptions {
+  // Pairs rotating less than this are skipped: a helical axis's position error grows like
+  // cot(φ/2)·noise, so small rotations carry no position information (1°, the flag of Ancillao
+  // et al. 2022 for unreliable finite helical axes).
+  double min_angle = std::numbers::pi / 180.0;
+};
+
+// Mean finite helical axis, Ehrig & Heller 2019, J Biomech 84:4 (weights w = sin²(φ/2), all
+// frame pairs). For each pair (i, j) of kept frames, the distal displacement in the proximal
+// frame R = R_j R_iᵀ, v = t_j − R t_i has the finite helical axis (Spoor & Veldpaus 1980,
+// J Biomech 13:391): φ = atan2(½‖vee(R − Rᵀ)‖, ½(tr R − 1)), n = vee(R − Rᵀ)/(2 sin φ) (from
+// R + Rᵀ when φ > π/2, where that loses accuracy), point s = ½(v − (n·v)n) + ½cot(φ/2) n × v.
+// Direction: the principal eigenvector of Σ w n nᵀ (sign-free); point: the weighted least-squares
+// point nearest all pair axes, (Σ w (I − n nᵀ))⁺ Σ w s with the axis direction removed. O(N²)
+// pairs. Equals sara's direction for two frames (one pair). Needs ≥ 3 non-collinear distal
+// markers; degenerate_input when no pair rotates by min_angle. Diagnostics: pairs (used),
+// mean_angle (rad, weighted by w).
+AxisFit fit_axis_mfha(const AxisInput& input, const MfhaOptions& options = {});
+
+}  // namespace arcid

@@ -1,0 +1,239 @@
+#include "arcid/fitters/axis/two_axis_fit.hpp"
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+#include <ceres/sphere_manifold.h>
+
+#include <Eigen/SVD>
+#include <array>
+#include <cmath>
+
+#include "arcid/fitters/axis/mfha.hpp"
+#include "arcid/fitters/axis/sara.hpp"
+#include "arcid/fitters/observability.hpp"
+#include "axis_data.hpp"
+
+namespace arcid {
+namespace {
+
+// x rotated by `angle` about the unit direction `a` (through the origin).
+template <typename T>
+Eigen::Matrix<T, 3, 1> rotate(const T* a, const T& angle, const Eigen::Matrix<T, 3, 1>& x) {
+  const T w[3] = {a[0] * angle, a[1] * angle, a[2] * angle};
+  Eigen::Matrix<T, 3, 1> out;
+  ceres::AngleAxisRotatePoint(w, x.data(), out.data());
+  return out;
+}
+
+// One marker at one frame. Parameters: θ (2), u1 (2), a1 (3), u2 (2), a2 (3), ω (3), τ (3);
+// the axis points are p_j = o_j + B_j u_j with o_j, B_j fixed at the start.
+struct MarkerResidual {
+  Eigen::Vector3d y, v, o1, o2;
+  Eigen::Matrix<double, 3, 2> B1, B2;
+
+  template <typename T>
+  bool operator()(const T* theta, const T* u1, const T* a1, const T* u2, const T* a2,
+                  const T* omega, const T* tau, T* residual) const {
+    using V3 = Eigen::Matrix<T, 3, 1>;
+    const V3 p1 = o1.cast<T>() + B1.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 2, 1>>(u1);
+    const V3 p2 = o2.cast<T>() + B2.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 2, 1>>(u2);
+    V3 g;
+    const V3 yt = y.cast<T>();
+    ceres::AngleAxisRotatePoint(omega, yt.data(), g.data());
+    g += Eigen::Map<const V3>(tau);
+    const V3 second = rotate(a2, theta[1], V3(g - p2)) + p2;
+    const V3 model = rotate(a1, theta[0], V3(second - p1)) + p1;
+    Eigen::Map<V3> out(residual);
+    out = model - v.cast<T>();
+    return true;
+  }
+};
+
+// Signed angle about unit n from x to y (their components normal to n).
+double angle_about(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+  const Eigen::Vector3d xp = x - n * n.dot(x), yp = y - n * n.dot(y);
+  return std::atan2(n.dot(xp.cross(yp)), xp.dot(yp));
+}
+
+Eigen::Matrix3d rotation_about(const Eigen::Vector3d& a, double angle) {
+  return Eigen::AngleAxisd(angle, a).toRotationMatrix();
+}
+
+struct Geometry {
+  Eigen::Vector3d p1, a1, p2, a2;
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector2d> theta;
+  double cost = kNaN;
+  ceres::TerminationType termination = ceres::FAILURE;
+  int iterations = 0;
+};
+
+// Angles in closed form from the directions (G = I), then the points by linear least squares:
+// t_k = (I − R1) p1 + R1 (I − R2) p2.
+Geometry start_from(const std::vector<detail::Pose>& poses, const Eigen::Vector3d& a1,
+                    const Eigen::Vector3d& a2) {
+  Geometry g;
+  g.a1 = a1.normalized();
+  g.a2 = a2.normalized();
+  const auto K = static_cast<Eigen::Index>(poses.size());
+  Eigen::MatrixXd A(3 * K, 6);
+  Eigen::VectorXd b(3 * K);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const Eigen::Matrix3d& R = poses[k].R;
+    const double t1 = k == 0 ? 0.0 : angle_about(g.a1, g.a2, R * g.a2);
+    const double t2 = k == 0 ? 0.0 : -angle_about(g.a2, g.a1, R.transpose() * g.a1);
+    g.theta.emplace_back(t1, t2);
+    const Eigen::Matrix3d R1 = rotation_about(g.a1, t1), R2 = rotation_about(g.a2, t2);
+    A.block<3, 3>(3 * k, 0) = Eigen::Matrix3d::Identity() - R1;
+    A.block<3, 3>(3 * k, 3) = R1 * (Eigen::Matrix3d::Identity() - R2);
+    b.segment<3>(3 * k) = poses[k].t;
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-10);  // the two slides along the axes are null: the minimum-norm points
+  const Eigen::VectorXd p = svd.solve(b);
+  g.p1 = p.head<3>();
+  g.p2 = p.tail<3>();
+  return g;
+}
+
+// As geometric-axis: at the rounding level of a sum of O(n) unit-size squares.
+constexpr double kFunctionTolerance = 1e-15;
+constexpr double kGradientTolerance = 1e-14;
+constexpr double kParameterTolerance = 1e-14;
+
+Geometry refine(const detail::AxisData& data, Geometry g, int max_iterations) {
+  const Eigen::Vector3d o1 = g.p1, o2 = g.p2;
+  const Eigen::Matrix<double, 3, 2> B1 = plane_basis(g.a1), B2 = plane_basis(g.a2);
+  Eigen::Vector2d u1 = Eigen::Vector2d::Zero(), u2 = Eigen::Vector2d::Zero();
+  ceres::Problem problem;
+  for (int k = 0; k < data.kept(); ++k) {
+    for (int m = 0; m < data.markers; ++m) {
+      auto* cost = new ceres::AutoDiffCostFunction<MarkerResidual, 3, 2, 2, 3, 2, 3, 3, 3>(
+          new MarkerResidual{data.v(0, m), data.v(k, m), o1, o2, B1, B2});
+      problem.AddResidualBlock(cost, nullptr, g.theta[k].data(), u1.data(), g.a1.data(), u2.data(),
+                               g.a2.data(), g.omega.data(), g.tau.data());
+    }
+  }
+  problem.SetParameterBlockConstant(g.theta[0].data());
+  problem.SetManifold(g.a1.data(), new ceres::SphereManifold<3>());
+  problem.SetManifold(g.a2.data(), new ceres::SphereManifold<3>());
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;
+  solver.max_num_iterations = max_iterations;
+  solver.function_tolerance = kFunctionTolerance;
+  solver.gradient_tolerance = kGradientTolerance;
+  solver.parameter_tolerance = kParameterTolerance;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  g.p1 = o1 + B1 * u1;
+  g.p2 = o2 + B2 * u2;
+  g.a1.normalize();
+  g.a2.normalize();
+  g.cost = summary.IsSolutionUsable() ? 2.0 * summary.final_cost : kNaN;
+  g.termination = summary.termination_type;
+  g.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+  return g;
+}
+
+// A method's axis direction in the normalized frame (directions are not scaled).
+std::optional<Eigen::Vector3d> direction_of(const AxisFit& fit) {
+  if (!fit.summary.output_written) return std::nullopt;
+  return fit.axis.direction;
+}
+
+}  // namespace
+
+AxisFit fit_axis_two_axis(const AxisInput& input, const TwoAxisFitOptions& options) {
+  detail::AxisData data;
+  if (const FitSummary s = detail::prepare_axis_data(input, {3, true}, data); !s.ok()) {
+    return detail::failed_axis(data, s);
+  }
+  constexpr int kMinFrames = 9;  // 8 independent rows fix vec(a1 a2ᵀ)
+  if (data.kept() < kMinFrames) {
+    return detail::failed_axis(
+        data, fit_failure(FitStatus::too_few_points, "two-axis needs 9 usable frames"));
+  }
+  std::vector<detail::Pose> poses;
+  for (int k = 0; k < data.kept(); ++k) poses.push_back(data.relative(k));
+  Eigen::MatrixXd rows(data.kept() - 1, 9);
+  for (int k = 1; k < data.kept(); ++k) {
+    const Eigen::Matrix3d D = poses[k].R - poses[0].R;
+    rows.row(k - 1) = Eigen::Map<const Eigen::Matrix<double, 1, 9>>(D.data());
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> null(rows, Eigen::ComputeFullV);
+  const Eigen::VectorXd& s = null.singularValues();
+  const double excitation = s[7] / s[0];
+  std::vector<AxisDiagnostic> diagnostics{{"excitation", excitation}};
+  // 1e-8: rounding of exact rotations gives ~1e-16; a joint that moves by 0.01° gives ~1e-4.
+  if (!(excitation > 1e-8)) {
+    return detail::failed_axis(
+        data, fit_failure(FitStatus::degenerate_input, "the motion does not move both joints"));
+  }
+  const Eigen::Matrix3d X = Eigen::Map<const Eigen::Matrix3d>(null.matrixV().col(8).data());
+  const Eigen::JacobiSVD<Eigen::Matrix3d> factors(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d b1 = factors.matrixU().col(0), b2 = factors.matrixV().col(0);
+
+  std::vector<std::array<Eigen::Vector3d, 2>> starts{{b1, b2}};
+  for (const auto& single :
+       {direction_of(fit_axis_sara(input)), direction_of(fit_axis_mfha(input))}) {
+    if (!single) continue;
+    starts.push_back({*single, b2});
+    starts.push_back({b1, *single});
+  }
+  Geometry best;
+  int best_start = -1, iterations = 0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Geometry g =
+        refine(data, start_from(poses, starts[i][0], starts[i][1]), options.max_iterations);
+    iterations += g.iterations;
+    if (g.termination == ceres::FAILURE || !std::isfinite(g.cost)) continue;
+    if (best_start < 0 || g.cost < best.cost) {
+      best = g;
+      best_start = static_cast<int>(i);
+    }
+  }
+  diagnostics.push_back({"starts", static_cast<double>(starts.size())});
+  diagnostics.push_back({"best_start", static_cast<double>(best_start)});
+  if (best_start < 0) {
+    return detail::failed_axis(data, fit_failure(FitStatus::numerical_failure,
+                                                 "Ceres failed from every start", iterations));
+  }
+  const auto sign = [&](const Eigen::Vector3d& a, int joint) {
+    const double change = best.theta.back()[joint] - best.theta.front()[joint];
+    if (change != 0.0) return change > 0.0 ? a : Eigen::Vector3d(-a);
+    Eigen::Index largest = 0;
+    a.cwiseAbs().maxCoeff(&largest);
+    return a[largest] < 0.0 ? Eigen::Vector3d(-a) : a;
+  };
+  const Axis3 first{detail::nearest_to({best.p1, best.a1}, data.reference), sign(best.a1, 0)};
+  const Axis3 second{detail::nearest_to({best.p2, best.a2}, data.reference), sign(best.a2, 1)};
+  const FitSummary summary =
+      best.termination == ceres::CONVERGENCE
+          ? fit_success("converged (Ceres LM, 3-D marker residuals)", iterations, best.cost)
+          : fit_success("iteration limit reached", iterations, best.cost,
+                        FitStatus::max_iterations);
+  AxisFit fit;
+  fit.summary = summary;
+  fit.diagnostics = data.diagnostics;
+  fit.diagnostics.insert(fit.diagnostics.end(), diagnostics.begin(), diagnostics.end());
+  fit.axis = detail::to_input_frame(data, first);
+  const Axis3 second_lab = detail::to_input_frame(data, second);
+  DhFrame base;
+  base.origin = fit.axis.point;
+  base.z = fit.axis.direction;
+  const Eigen::Vector3d reference = data.normalization.unapply(data.reference);
+  const Eigen::Vector3d radial =
+      (reference - base.origin) - base.z * base.z.dot(reference - base.origin);
+  base.x = radial.norm() > 0.0 ? Eigen::Vector3d(radial.normalized())
+                               : Eigen::Vector3d(plane_basis(base.z).col(0));
+  // As identify_two_axes: even exact data give axes only to ~1e-12, so 1e-9 decides parallel
+  // and intersecting.
+  fit.second = SecondAxis{second_lab, dh_from_lines(base, second_lab, 1e-9, 1e-9).parameters};
+  const double observations = static_cast<double>(data.kept() * data.markers);
+  fit.rms_residual = std::sqrt(best.cost / observations) * data.normalization.scale;
+  return fit;
+}
+
+}  // namespace arcid
