@@ -1,5 +1,6 @@
 #include "arcid/fitters/rigid_fit.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <limits>
 

@@ -1,5 +1,6 @@
 #include "axis_data.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 

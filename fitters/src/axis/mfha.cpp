@@ -1,6 +1,7 @@
 #include "arcid/fitters/axis/mfha.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "axis_data.hpp"

@@ -4,6 +4,7 @@
 #include <ceres/rotation.h>
 #include <ceres/sphere_manifold.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <array>
 #include <cmath>

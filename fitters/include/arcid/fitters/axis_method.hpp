@@ -48,7 +48,7 @@ namespace arcid {
 struct AxisInput {
   const MarkerTrajectories* distal = nullptr;
   const MarkerTrajectories* proximal = nullptr;  // nullptr: the lab is the proximal frame
-  std::optional<Eigen::Vector3d> reference;      // default: centroid of the distal mean positions
+  std::optional<Eigen::Vector3d> reference{};    // default: centroid of the distal mean positions
   int marker = 0;  // arc:... methods: the distal marker whose arc is fitted
 };
 

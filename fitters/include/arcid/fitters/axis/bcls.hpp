@@ -4,7 +4,9 @@
 namespace arcid {
 
 struct BclsOptions {
-  int max_iterations = 100;
+  // The iteration contracts linearly, by a factor that nears 1 on very short noisy arcs
+  // (hundreds of iterations at 30° and σ = 1% of the radius); 1000 covers those.
+  int max_iterations = 1000;
   // Stop when ‖c_{i+1} − c_i‖ ≤ tolerance (normalized units, i.e. relative to the motion's rms
   // size): a norm, so a step of either sign counts, unlike signed per-component tests.
   double tolerance = 1e-12;

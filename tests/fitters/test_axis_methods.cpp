@@ -1,0 +1,358 @@
+// The joint-axis family (axis_method.hpp): exact recovery by every method in any pose, with and
+// without a moving proximal segment; the sign and reference-point rules; the two-axis fit on a
+// combined motion; identities between methods; the bias of gl and its removal by bcls (seeded
+// Monte Carlo); and the status of every method on bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "arcid/core/lines.hpp"
+#include "arcid/fitters/axis/bcls.hpp"
+#include "arcid/fitters/axis/gl.hpp"
+#include "arcid/fitters/axis_method.hpp"
+#include "arcid/fitters/circle3/projected.hpp"
+#include "arcid/fitters/plane/svd.hpp"
+#include "arcid/generators/hinge_markers.hpp"
+
+namespace arcid {
+namespace {
+
+using std::numbers::pi;
+constexpr double kDeg = pi / 180.0;
+
+// Exact data: coordinates ~300 mm carry rounding ~1e-13 mm; a 60° arc's conditioning and the
+// pose fits amplify it by ≲ 10², so 1e-9 (radians, and of the cluster size) leaves a margin of
+// ~1000.
+constexpr double kExact = 1e-9;
+
+double spread(const MarkerTrajectories& t) {
+  const Eigen::Vector3d mean = t.positions.rowwise().mean();
+  return std::sqrt((t.positions.colwise() - mean).colwise().squaredNorm().mean());
+}
+
+// Distance of the reported point from the true axis's point nearest the same reference.
+double point_error(const Axis3& fitted, const Axis3& truth, const Eigen::Vector3d& reference) {
+  const Eigen::Vector3d d = truth.direction.normalized();
+  const Eigen::Vector3d expected = truth.point + d * d.dot(reference - truth.point);
+  return (fitted.point - expected).norm();
+}
+
+bool is_arc(const AxisMethod& m) { return m.name.starts_with("arc:"); }
+
+struct Case {
+  const char* name;
+  bool moving_proximal;
+};
+
+class ExactRecovery : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ExactRecovery, EveryMethodRecoversTheAxis) {
+  gen::HingeScene scene = gen::ankle_scene();
+  if (GetParam().moving_proximal) gen::move_proximal(scene);
+  const auto angles = gen::arc_angles(-20 * kDeg, 40 * kDeg, 20);
+  const MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
+  const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
+  const Axis3 truth = gen::lab_axis(scene, scene.axis);
+  const Eigen::Vector3d reference(150.0, -40.0, 260.0);
+  const double size = spread(distal);
+  AxisInput input{.distal = &distal,
+                  .proximal = GetParam().moving_proximal ? &proximal : nullptr,
+                  .reference = reference};
+  for (const AxisMethod& m : axis_methods()) {
+    if (m.axes != 1) continue;
+    SCOPED_TRACE(m.name);
+    const AxisFit fit = m.fit(input);
+    ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
+    EXPECT_LE(angle_between_lines(fit.axis.direction, truth.direction), kExact);
+    EXPECT_LE(point_error(fit.axis, truth, reference), kExact * size);
+    // Right-hand rule: the angles increase, so the direction is the truth's.
+    EXPECT_GT(fit.axis.direction.dot(truth.direction), 0.0);
+    EXPECT_NEAR(fit.axis.direction.norm(), 1.0, 1e-15);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AxisMethods, ExactRecovery,
+                         ::testing::Values(Case{"static", false}, Case{"moving", true}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(AxisMethods, DefaultReferenceIsTheDistalCentroidAndSignFollowsTheMotion) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  const auto forward = gen::arc_angles(0.0, 50 * kDeg, 12);
+  auto backward = forward;
+  std::reverse(backward.begin(), backward.end());
+  const MarkerTrajectories a = gen::distal_trajectories(scene, forward);
+  const MarkerTrajectories b = gen::distal_trajectories(scene, backward);
+  const Eigen::Vector3d centroid = a.positions.rowwise().mean();  // every marker in every frame
+  for (const char* name : {"gl", "sara", "mfha", "arc:svd+geometric3d"}) {
+    SCOPED_TRACE(name);
+    const AxisMethod& m = *find_axis_method(name);
+    const AxisFit fa = m.fit({.distal = &a});
+    const AxisFit fb = m.fit({.distal = &b});
+    EXPECT_LE(point_error(fa.axis, scene.axis, centroid), kExact * spread(a));
+    EXPECT_GT(fa.axis.direction.dot(scene.axis.direction), 0.0);
+    EXPECT_LT(fb.axis.direction.dot(scene.axis.direction), 0.0);
+  }
+}
+
+TEST(AxisMethods, TwoAxisRecoversBothAxesFromACombinedMotion) {
+  for (const bool moving : {false, true}) {
+    SCOPED_TRACE(moving ? "moving proximal" : "static proximal");
+    gen::HingeScene scene = gen::ankle_scene();
+    if (moving) gen::move_proximal(scene);
+    std::vector<Eigen::Vector2d> angles;
+    for (int k = 0; k < 40; ++k) {  // ~2 cycles of circumduction, both joints through zero
+      const double t = 2 * pi * 2.0 * k / 40;
+      angles.emplace_back(25 * kDeg * std::sin(t),
+                          15 * kDeg * std::sin(1.5 * t + 0.4) - 15 * kDeg * std::sin(0.4));
+    }
+    const MarkerTrajectories distal = gen::distal_trajectories(scene, angles, true);
+    const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 40);
+    const Eigen::Vector3d reference(150.0, -40.0, 260.0);
+    const AxisFit fit = find_axis_method("two-axis")
+                            ->fit({.distal = &distal,
+                                   .proximal = moving ? &proximal : nullptr,
+                                   .reference = reference});
+    ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
+    ASSERT_TRUE(fit.second.has_value());
+    const Axis3 first = gen::lab_axis(scene, scene.axis),
+                second = gen::lab_axis(scene, scene.second);
+    const double size = spread(distal);
+    EXPECT_LE(angle_between_lines(fit.axis.direction, first.direction), kExact);
+    EXPECT_LE(point_error(fit.axis, first, reference), kExact * size);
+    EXPECT_LE(angle_between_lines(fit.second->axis.direction, second.direction), kExact);
+    EXPECT_LE(point_error(fit.second->axis, second, reference), kExact * size);
+    EXPECT_LE(fit.rms_residual, kExact * size);
+    // The D-H row: a is the common normal's length, α the angle between the axes (up to sign).
+    const CommonNormal cn = common_normal(first, second);
+    EXPECT_NEAR(fit.second->dh.a, cn.distance, kExact * size);
+    EXPECT_NEAR(std::abs(std::sin(fit.second->dh.alpha)), std::sin(cn.angle), kExact);
+  }
+}
+
+TEST(AxisMethods, TwoAxisNeedsBothJointsToMove) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  const MarkerTrajectories distal =
+      gen::distal_trajectories(scene, gen::arc_angles(0.0, 40 * kDeg, 20), true);
+  EXPECT_EQ(find_axis_method("two-axis")->fit({.distal = &distal}).summary.status,
+            FitStatus::degenerate_input);
+}
+
+// --- identities ---------------------------------------------------------------------------
+
+Eigen::Matrix3Xd noisy_arc(double sigma, bool in_plane_only, std::uint64_t seed) {
+  boost::random::mt19937_64 engine(seed);
+  boost::random::normal_distribution<double> normal(0.0, sigma);
+  const Eigen::Matrix3d Q =
+      Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
+  Eigen::Matrix3Xd p(3, 25);
+  for (int i = 0; i < 25; ++i) {
+    const double t = 0.3 + 1.2 * i / 24;
+    Eigen::Vector3d q(80.0 * std::cos(t) + normal(engine), 80.0 * std::sin(t) + normal(engine),
+                      in_plane_only ? 0.0 : normal(engine));
+    p.col(i) = Q * q + Eigen::Vector3d(100, -200, 50);
+  }
+  return p;
+}
+
+MarkerTrajectories one_marker(const Eigen::Matrix3Xd& p) {
+  MarkerTrajectories t;
+  t.names = {"M"};
+  t.positions = p;
+  return t;
+}
+
+TEST(AxisIdentities, GlWithOneMarkerIsThePlaneNormalAndTheKasaCentre) {
+  // Full 3-D noise: the direction is the svd plane's normal (the same scatter's eigenvector).
+  const Eigen::Matrix3Xd p = noisy_arc(0.5, false, 11);
+  const MarkerTrajectories t = one_marker(p);
+  const AxisFit gl = fit_axis_gl({.distal = &t});
+  ASSERT_TRUE(gl.summary.ok());
+  const PlaneFit plane = fit_plane_svd(p);
+  EXPECT_LE(angle_between_lines(gl.axis.direction, plane.plane.normal), 1e-12);
+  // In-plane noise (coplanar points): the centre is projected:kasa's, biased alike (not the
+  // truth). Both are exact solutions of the same normal equations: agreement to ~1e-12 of 80 mm.
+  const Eigen::Matrix3Xd q = noisy_arc(2.0, true, 12);
+  const MarkerTrajectories tq = one_marker(q);
+  const Eigen::Vector3d reference = q.rowwise().mean();
+  const AxisFit glq = fit_axis_gl({.distal = &tq, .reference = reference});
+  const Circle3Fit kasa = fit_circle3_projected(q, find_circle2_method("kasa")->fit);
+  ASSERT_TRUE(kasa.summary.ok());
+  EXPECT_LE(point_error(glq.axis, {kasa.circle.center, kasa.circle.normal}, reference), 1e-9);
+  EXPECT_GT((kasa.circle.center - Eigen::Vector3d(100, -200, 50)).norm(), 0.1);  // biased
+}
+
+TEST(AxisIdentities, MfhaEqualsSaraDirectionForTwoFrames) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  MarkerTrajectories t = gen::distal_trajectories(scene, gen::arc_angles(0.0, 30 * kDeg, 2));
+  boost::random::mt19937_64 engine(5);
+  boost::random::normal_distribution<double> normal(0.0, 0.5);
+  for (Eigen::Index i = 0; i < t.positions.size(); ++i) t.positions.data()[i] += normal(engine);
+  const AxisFit sara = find_axis_method("sara")->fit({.distal = &t});
+  const AxisFit mfha = find_axis_method("mfha")->fit({.distal = &t});
+  ASSERT_TRUE(sara.summary.ok());
+  ASSERT_TRUE(mfha.summary.ok());
+  EXPECT_GT(angle_between_lines(sara.axis.direction, scene.axis.direction), 1e-4);  // noisy
+  EXPECT_LE(angle_between_lines(sara.axis.direction, mfha.axis.direction), 1e-12);
+  EXPECT_LE((sara.axis.point - mfha.axis.point).norm(), 1e-9 * spread(t));
+}
+
+TEST(AxisIdentities, GeometricAxisWithOneMarkerIsGeometric3d) {
+  const Eigen::Matrix3Xd p = noisy_arc(0.5, false, 21);
+  const MarkerTrajectories t = one_marker(p);
+  const AxisFit geo = find_axis_method("geometric-axis")->fit({.distal = &t});
+  const AxisFit arc = find_axis_method("arc:svd+geometric3d")->fit({.distal = &t});
+  ASSERT_TRUE(geo.summary.ok());
+  ASSERT_TRUE(arc.summary.ok());
+  // Two minimisations of the same cost from different starts, each stopped at ~1e-14
+  // (normalized): the minimiser agrees to ~1e-7 of the 80 mm radius at worst.
+  EXPECT_LE(angle_between_lines(geo.axis.direction, arc.axis.direction), 1e-8);
+  EXPECT_LE((geo.axis.point - arc.axis.point).norm(), 1e-8 * 80.0);
+  EXPECT_NEAR(geo.diagnostic("rms_distance"), arc.diagnostic("rms_distance"), 1e-10);
+}
+
+// --- gl's bias and bcls -------------------------------------------------------------------
+
+TEST(AxisStatistics, BclsRemovesTheFirstOrderBiasOfGlOnAShortArc) {
+  // One marker, radius 60 mm, 40° arc, 30 points, σ = 0.5 mm on every coordinate, 2000 seeded
+  // trials. The signed radial error of the centre is e = (ĉ − c)·u, u the unit vector from the
+  // centre to the arc's midpoint. gl's centre is pulled towards the arc (e > 0) by a bias of
+  // order σ² that grows as the arc shortens; bcls removes its first-order part. What is left is
+  // of higher order: measured −0.37 ± 0.11 mm here against gl's +8.3 ± 0.08 mm, so the check is a
+  // tenfold reduction, not "no bias at all", which 2000 trials can resolve as false.
+  constexpr int kTrials = 2000;
+  const double R = 60.0, phi = 40 * kDeg, sigma = 0.5;
+  boost::random::mt19937_64 engine(20261217);
+  boost::random::normal_distribution<double> normal(0.0, sigma);
+  const Eigen::Vector3d centre(10, 20, 30), u(std::cos(phi / 2), std::sin(phi / 2), 0);
+  double sum[2] = {0, 0}, sum2[2] = {0, 0};
+  for (int trial = 0; trial < kTrials; ++trial) {
+    Eigen::Matrix3Xd p(3, 30);
+    for (int i = 0; i < 30; ++i) {
+      const double t = phi * i / 29;
+      p.col(i) = centre + Eigen::Vector3d(R * std::cos(t), R * std::sin(t), 0) +
+                 Eigen::Vector3d(normal(engine), normal(engine), normal(engine));
+    }
+    const MarkerTrajectories t = one_marker(p);
+    const AxisInput input{.distal = &t, .reference = centre};
+    const AxisFit fits[2] = {fit_axis_gl(input), fit_axis_bcls(input)};
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_TRUE(fits[k].summary.ok()) << fits[k].summary.message;
+      const double e = (fits[k].axis.point - centre).dot(u);
+      sum[k] += e;
+      sum2[k] += e * e;
+    }
+  }
+  double mean[2], se[2];
+  for (int k = 0; k < 2; ++k) {
+    mean[k] = sum[k] / kTrials;
+    se[k] = std::sqrt((sum2[k] / kTrials - mean[k] * mean[k]) / kTrials);
+  }
+  // gl: biased towards the arc by many standard errors.
+  EXPECT_GT(mean[0], 20.0 * se[0]) << "gl mean " << mean[0] << " se " << se[0];
+  // bcls: the bias cut at least tenfold, and resolved as such (its margin is > 3 SE).
+  EXPECT_LT(std::abs(mean[1]) + 3.0 * se[1], 0.1 * mean[0])
+      << "bcls mean " << mean[1] << " se " << se[1] << ", gl mean " << mean[0];
+}
+
+// --- bad input ----------------------------------------------------------------------------
+
+FitStatus status_of(const AxisMethod& m, const AxisInput& input) {
+  return m.fit(input).summary.status;
+}
+
+TEST(AxisBadInput, EveryMethodGivesAStatus) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  const auto angles = gen::arc_angles(0.0, 40 * kDeg, 20);
+  const MarkerTrajectories good = gen::distal_trajectories(scene, angles);
+  const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
+  const MarkerTrajectories two = select_markers(good, std::vector<std::string>{"D0", "D1"});
+  MarkerTrajectories collinear = good;  // D2 on the line D0–D1 in every frame
+  for (int f = 0; f < 20; ++f) {
+    collinear.positions.col(f * 4 + 2) = 0.5 * (good.at(f, 0) + good.at(f, 1));
+    collinear.positions.col(f * 4 + 3) = 0.25 * good.at(f, 0) + 0.75 * good.at(f, 1);
+  }
+  MarkerTrajectories still = good;
+  for (int f = 0; f < 20; ++f) still.positions.middleCols(f * 4, 4) = good.frame(0);
+  MarkerTrajectories nan = good;
+  nan.positions(1, 17) = kNaN;
+  MarkerTrajectories inf = good;
+  inf.positions(2, 5) = std::numeric_limits<double>::infinity();
+  const MarkerTrajectories short_proximal = gen::proximal_trajectories(scene, 19);
+  MarkerTrajectories line_proximal = proximal;
+  for (int f = 0; f < 20; ++f) {
+    line_proximal.positions.col(f * 4 + 2) = 0.5 * (proximal.at(f, 0) + proximal.at(f, 1));
+    line_proximal.positions.col(f * 4 + 3) = 0.3 * proximal.at(f, 0) + 0.7 * proximal.at(f, 1);
+  }
+  MarkerTrajectories empty;
+  for (const AxisMethod& m : axis_methods()) {
+    SCOPED_TRACE(m.name);
+    EXPECT_EQ(status_of(m, {.distal = &empty}), FitStatus::too_few_points);
+    EXPECT_EQ(status_of(m, {.distal = nullptr}), FitStatus::too_few_points);
+    if (m.pose_based) {
+      EXPECT_EQ(status_of(m, {.distal = &two}), FitStatus::too_few_points);
+      EXPECT_EQ(status_of(m, {.distal = &collinear}), FitStatus::degenerate_input);
+    }
+    EXPECT_EQ(status_of(m, {.distal = &still}), FitStatus::degenerate_input);
+    EXPECT_EQ(status_of(m, {.distal = &nan}), FitStatus::non_finite_input);
+    EXPECT_EQ(status_of(m, {.distal = &inf}), FitStatus::non_finite_input);
+    EXPECT_EQ(status_of(m, {.distal = &good, .reference = Eigen::Vector3d(kNaN, 0, 0)}),
+              FitStatus::non_finite_input);
+    EXPECT_EQ(status_of(m, {.distal = &good, .proximal = &short_proximal}),
+              FitStatus::degenerate_input);
+    EXPECT_EQ(status_of(m, {.distal = &good, .proximal = &line_proximal}),
+              FitStatus::degenerate_input);
+    if (is_arc(m)) {
+      EXPECT_EQ(status_of(m, {.distal = &good, .marker = 4}), FitStatus::too_few_points);
+    }
+    const AxisFit f = m.fit({.distal = &still});
+    EXPECT_FALSE(f.summary.output_written);
+    EXPECT_FALSE(f.axis.point.allFinite());
+  }
+}
+
+TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
+  gen::HingeScene scene = gen::ankle_scene();
+  gen::move_proximal(scene);
+  const auto angles = gen::arc_angles(-10 * kDeg, 50 * kDeg, 24);
+  MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
+  MarkerTrajectories proximal = gen::proximal_trajectories(scene, 24);
+  // D1 unseen in frames 3 and 7, P2 unseen in frame 10 (three NaNs = missing, not invalid).
+  for (const int f : {3, 7}) distal.positions.col(f * 4 + 1).setConstant(kNaN);
+  proximal.positions.col(10 * 4 + 2).setConstant(kNaN);
+  const Axis3 truth = gen::lab_axis(scene, scene.axis);
+  const Eigen::Vector3d reference(150.0, -40.0, 260.0);
+  for (const AxisMethod& m : axis_methods()) {
+    if (m.axes != 1) continue;
+    SCOPED_TRACE(m.name);
+    const AxisFit fit = m.fit({.distal = &distal, .proximal = &proximal, .reference = reference});
+    ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
+    EXPECT_LE(angle_between_lines(fit.axis.direction, truth.direction), kExact);
+    EXPECT_LE(point_error(fit.axis, truth, reference),
+              kExact * spread(gen::distal_trajectories(scene, angles)));
+  }
+}
+
+TEST(AxisRegistry, NamesAreUniqueAndFindable) {
+  std::set<std::string> names;
+  for (const AxisMethod& m : axis_methods()) {
+    EXPECT_TRUE(names.insert(m.name).second) << m.name;
+    EXPECT_EQ(find_axis_method(m.name), &m);
+    EXPECT_FALSE(m.reference.empty());
+  }
+  for (const char* n : {"gl", "bcls", "geometric-axis", "sara", "att", "mfha", "two-axis",
+                        "arc:svd+geometric3d", "arc:svd+projected:riemann"}) {
+    EXPECT_NE(find_axis_method(n), nullptr) << n;
+  }
+  EXPECT_EQ(find_axis_method("nope"), nullptr);
+}
+
+}  // namespace
+}  // namespace arcid
