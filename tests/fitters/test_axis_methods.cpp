@@ -76,6 +76,10 @@ TEST_P(ExactRecovery, EveryMethodRecoversTheAxis) {
     // Right-hand rule: the angles increase, so the direction is the truth's.
     EXPECT_GT(fit.axis.direction.dot(truth.direction), 0.0);
     EXPECT_NEAR(fit.axis.direction.norm(), 1.0, 1e-15);
+    if (const double h = fit.diagnostic("hinge_index"); !std::isnan(h)) {
+      EXPECT_GE(h, 0.0);  // a perfect hinge: rounding only
+      EXPECT_LT(h, 1e-12);
+    }
   }
 }
 

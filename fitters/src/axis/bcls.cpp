@@ -36,7 +36,7 @@ AxisFit fit_axis_bcls(const AxisInput& input, const BclsOptions& options) {
     c = next;
   }
   const std::vector<AxisDiagnostic> diagnostics{
-      {"hinge_index", system.eigenvalues[0] / system.eigenvalues[2]},
+      {"hinge_index", detail::hinge_index(system)},
       {"noise_sigma", std::sqrt(sigma2) * data.normalization.scale}};
   const double cost = detail::sphere_cost(system, c);
   return detail::finish_axis(

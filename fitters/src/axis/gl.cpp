@@ -18,7 +18,7 @@ AxisFit fit_axis_gl(const AxisInput& input) {
       data, {c, system.axis},
       fit_success("closed form (A's smallest eigenvector, axis-removed pseudo-inverse)", 0,
                   detail::sphere_cost(system, c)),
-      {{"hinge_index", system.eigenvalues[0] / system.eigenvalues[2]}});
+      {{"hinge_index", detail::hinge_index(system)}});
 }
 
 }  // namespace arcid

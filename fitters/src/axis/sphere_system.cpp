@@ -1,6 +1,7 @@
 #include "sphere_system.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 
 namespace arcid::detail {
 
@@ -40,6 +41,10 @@ Eigen::Vector3d hinge_centre(const SphereSystem& s, const Eigen::Vector3d& rhs) 
     c += s.eigenvectors.col(i) * (s.eigenvectors.col(i).dot(rhs) / s.eigenvalues[i]);
   }
   return c;
+}
+
+double hinge_index(const SphereSystem& s) {
+  return std::max(0.0, s.eigenvalues[0]) / s.eigenvalues[2];
 }
 
 double sphere_cost(const SphereSystem& s, const Eigen::Vector3d& c) {

@@ -27,6 +27,9 @@ FitSummary build_sphere_system(const AxisData& data, SphereSystem& system);
 // The hinge solution of A c = rhs: the pseudo-inverse without the axis direction.
 Eigen::Vector3d hinge_centre(const SphereSystem& system, const Eigen::Vector3d& rhs);
 
+// s_min/s_max of A, ≥ 0 (rounding can make the smallest eigenvalue of a PSD matrix −1e-17).
+double hinge_index(const SphereSystem& system);
+
 // U = Σ_m Σ_k (‖v_mk − c‖² − r_m²)² with r_m² = mean_k ‖v_mk − c‖² (GL 2002 eq. 4).
 double sphere_cost(const SphereSystem& system, const Eigen::Vector3d& c);
 
