@@ -9,6 +9,7 @@ add_executable(arcid
   cmd_fit2d.cpp
   cmd_fit3d.cpp
   cmd_identify.cpp
+  cmd_axis.cpp
   cmd_ankle.cpp
   cmd_robot.cpp
   cmd_run.cpp

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
 
@@ -35,6 +36,15 @@ void add_list_command(CLI::App& app, int& exit_code) {
                                   {"min_points", m.min_points},
                                   {"reference", m.reference}});
       }
+      out["axis"] = nlohmann::ordered_json::array();
+      for (const auto& m : axis_methods()) {
+        out["axis"].push_back({{"name", m.name},
+                               {"family", to_string(m.family)},
+                               {"min_markers", m.min_markers},
+                               {"pose_based", m.pose_based},
+                               {"axes", m.axes},
+                               {"reference", m.reference}});
+      }
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout << "2D circle fitters (arcid fit2d --method NAME):\n";
@@ -51,6 +61,12 @@ void add_list_command(CLI::App& app, int& exit_code) {
       for (const auto& m : circle3_methods()) {
         std::cout << "  " << std::left << std::setw(26) << m.name << std::setw(11)
                   << to_string(m.family) << "min " << m.min_points << "  " << m.reference << '\n';
+      }
+      std::cout << "\nJoint-axis methods (arcid axis --method NAME; markers, pose-based):\n";
+      for (const auto& m : axis_methods()) {
+        std::cout << "  " << std::left << std::setw(34) << m.name << std::setw(11)
+                  << to_string(m.family) << "min " << m.min_markers
+                  << (m.pose_based ? " pose" : "     ") << "  " << m.reference << '\n';
       }
     }
     exit_code = 0;

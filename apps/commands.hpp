@@ -17,5 +17,6 @@ void add_robot_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
+void add_axis_command(CLI::App& app, int& exit_code);
 
 }  // namespace arcid::cli

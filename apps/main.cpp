@@ -15,6 +15,7 @@ int run(int argc, char** argv) {
   arcid::cli::add_fit2d_command(app, exit_code);
   arcid::cli::add_fit3d_command(app, exit_code);
   arcid::cli::add_identify_command(app, exit_code);
+  arcid::cli::add_axis_command(app, exit_code);
   arcid::cli::add_ankle_command(app, exit_code);
   arcid::cli::add_robot_command(app, exit_code);
   arcid::cli::add_run_command(app, exit_code);

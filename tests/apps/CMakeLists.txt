@@ -111,3 +111,39 @@ arcid_cli_test(identify_missing_option ARGS identify --dp ${FIXTURES}/ankle_dp.c
 arcid_cli_test(identify_bad_neutral
   ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 99
   EXIT 2 STDERR "neutral-index")
+
+# arcid axis: joint-axis methods on marker trajectories (exact hinge: direction (0.3,-0.9,0.2)
+# normalised = (0.3094..., -0.9283..., 0.2063...)).
+arcid_cli_test(list_axis ARGS list EXIT 0 STDOUT "Joint-axis methods.*two-axis.*arc:svd\\+geometric3d")
+arcid_cli_test(list_axis_json ARGS list --json EXIT 0 STDOUT "\"axis\": \\[.*\"name\": \"sara\".*\"pose_based\": true")
+arcid_cli_test(axis_gl_csv_json
+  ARGS axis --method gl --distal ${FIXTURES}/hinge_distal.csv --json
+  EXIT 0 STDOUT "\"method\": \"gl\".*\"status\": \"ok\".*\"axis\": {.*\"point\".*\"direction\": \\[[^]]*0\\.3094263738[^]]*-0\\.928279121.*\"diagnostics\": {.*\"hinge_index\".*\"units\": {[^}]*\"length\": \"input\"")
+arcid_cli_test(axis_sara_trc_proximal
+  ARGS axis --method sara --distal ${FIXTURES}/hinge_distal.trc --proximal ${FIXTURES}/hinge_proximal.csv --json
+  EXIT 0 STDOUT "\"status\": \"ok\".*0\\.3094263738.*\"proximal_pose_condition\".*\"length\": \"mm\"")
+arcid_cli_test(axis_arc_text
+  ARGS axis --method arc:svd+geometric3d --distal ${FIXTURES}/hinge_distal.csv --markers toe
+  EXIT 0 STDOUT "status +ok.*axis  direction +0\\.3094263738")
+arcid_cli_test(axis_reference
+  ARGS axis --method mfha --distal ${FIXTURES}/hinge_distal.csv --reference 120,-80,310 --json
+  EXIT 0 STDOUT "\"point\": \\[[^]]*119\\.99999999[0-9]*|\"point\": \\[[^]]*120\\.0000000")
+arcid_cli_test(axis_two_axis
+  ARGS axis --method two-axis --distal ${FIXTURES}/two_axis_distal.csv --json
+  EXIT 0 STDOUT "\"axes\": {.*\"first\": {.*0\\.3094263738.*\"second\": {.*0\\.8197048313.*\"dh\": {.*\"alpha\".*\"rms_residual\"")
+arcid_cli_test(axis_too_few_markers
+  ARGS axis --method sara --distal ${FIXTURES}/hinge_distal.csv --markers heel,toe --json
+  EXIT 1 STDOUT "\"status\": \"too_few_points\"")
+arcid_cli_test(axis_malformed ARGS axis --method gl --distal ${FIXTURES}/malformed_markers.csv
+  EXIT 2 STDERR "malformed_markers\\.csv:3:")
+arcid_cli_test(axis_frame_mismatch
+  ARGS axis --method gl --distal ${FIXTURES}/hinge_distal.csv --proximal ${FIXTURES}/hinge_proximal_short.csv
+  EXIT 2 STDERR "12 frames.*11")
+arcid_cli_test(axis_unknown_method ARGS axis --method nope --distal ${FIXTURES}/hinge_distal.csv
+  EXIT 2 STDERR "unknown axis method")
+arcid_cli_test(axis_unknown_marker
+  ARGS axis --method gl --distal ${FIXTURES}/hinge_distal.csv --markers heel,nose
+  EXIT 2 STDERR "unknown marker 'nose'")
+arcid_cli_test(axis_bad_reference
+  ARGS axis --method gl --distal ${FIXTURES}/hinge_distal.csv --reference 1,2
+  EXIT 2 STDERR "--reference")
