@@ -10,6 +10,7 @@
 #include "arcid/core/lines.hpp"
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/generators/engine.hpp"
+#include "arcid/generators/hinge_markers.hpp"
 
 namespace arcid::exp {
 namespace {
@@ -492,6 +493,103 @@ std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options) {
   return only(std::move(cases), options.only);
 }
 
+std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options) {
+  std::vector<AdversarialAxisCase> cases;
+  gen::HingeScene scene = gen::ankle_scene();
+  const auto hinge = gen::arc_angles(-20 * deg, 40 * deg, 20);
+  const Eigen::Vector3d reference(150.0, -40.0, 260.0);
+  // Exact data: rounding ~1e-13 of coordinates ~300 mm, amplified ≲ 10² by a 60° arc and the
+  // pose fits: 1e-9 rad and 1e-9 of 300 mm leave a margin of ~1000.
+  const Expectation correct{.outcome = Expected::correct,
+                            .center_tolerance = 1e-9 * 300.0,
+                            .normal_tolerance = 1e-9,
+                            .why = "exact hinge data"};
+  const auto add = [&](std::string name, std::string description, MarkerTrajectories distal,
+                       std::optional<MarkerTrajectories> proximal, Axis3 truth, Expectation point,
+                       Expectation pose, Expectation two) {
+    cases.push_back({std::move(name), std::move(description), std::move(distal),
+                     std::move(proximal), truth, reference, point, pose, two});
+  };
+  const auto hinge_only =
+      status(Expected::degenerate_input, "one joint moves: the other is unobservable");
+  const MarkerTrajectories distal = gen::distal_trajectories(scene, hinge);
+  add("axis_exact_hinge", "4 markers, 60° hinge, static proximal", distal, std::nullopt, scene.axis,
+      correct, correct, hinge_only);
+  {
+    gen::HingeScene moving = scene;
+    gen::move_proximal(moving);
+    add("axis_exact_moving_proximal", "4 markers, 60° hinge, proximal moving 8° and 10 mm",
+        gen::distal_trajectories(moving, hinge), gen::proximal_trajectories(moving, 20),
+        gen::lab_axis(moving, moving.axis), correct, correct, hinge_only);
+    MarkerTrajectories d = gen::distal_trajectories(moving, hinge);
+    MarkerTrajectories p = gen::proximal_trajectories(moving, 20);
+    for (const int f : {3, 7}) d.positions.col(f * 4 + 1).setConstant(kNaN);
+    p.positions.col(10 * 4 + 2).setConstant(kNaN);
+    add("axis_missing_markers",
+        "as axis_exact_moving_proximal, D1 unseen in 2 frames, P2 in 1 (pose methods drop them)", d,
+        p, gen::lab_axis(moving, moving.axis), correct, correct, hinge_only);
+    add("axis_mismatched_frames", "proximal trajectory one frame shorter than the distal",
+        gen::distal_trajectories(moving, hinge), gen::proximal_trajectories(moving, 19), {},
+        status(Expected::degenerate_input, "frames do not correspond"),
+        status(Expected::degenerate_input, "frames do not correspond"),
+        status(Expected::degenerate_input, "frames do not correspond"));
+    MarkerTrajectories line = gen::proximal_trajectories(moving, 20);
+    for (int f = 0; f < 20; ++f) {
+      line.positions.col(f * 4 + 2) =
+          0.5 * (line.positions.col(f * 4) + line.positions.col(f * 4 + 1));
+      line.positions.col(f * 4 + 3) =
+          0.3 * line.positions.col(f * 4) + 0.7 * line.positions.col(f * 4 + 1);
+    }
+    const auto no_pose = status(Expected::degenerate_input, "collinear proximal markers: no pose");
+    add("axis_collinear_proximal", "proximal markers on one line",
+        gen::distal_trajectories(moving, hinge), line, {}, no_pose, no_pose, no_pose);
+  }
+  const auto too_few = status(Expected::too_few_points, "a pose needs 3 markers");
+  add("axis_one_marker", "one marker's 60° arc",
+      select_markers(distal, std::vector<std::string>{"D0"}), std::nullopt, scene.axis, correct,
+      too_few, too_few);
+  {
+    MarkerTrajectories d = distal;
+    for (int f = 0; f < 20; ++f) {
+      d.positions.col(f * 4 + 2) = 0.5 * (distal.at(f, 0) + distal.at(f, 1));
+      d.positions.col(f * 4 + 3) = 0.25 * distal.at(f, 0) + 0.75 * distal.at(f, 1);
+    }
+    const auto collinear = status(Expected::degenerate_input, "collinear distal markers: no pose");
+    add("axis_collinear_cluster", "4 distal markers on one line (each still on its circle)", d,
+        std::nullopt, scene.axis, correct, collinear, collinear);
+  }
+  {
+    MarkerTrajectories d = distal;
+    for (int f = 0; f < 20; ++f) d.positions.middleCols(f * 4, 4) = distal.frame(0);
+    const auto still = status(Expected::degenerate_input, "no motion, no axis");
+    add("axis_no_motion", "20 identical frames", d, std::nullopt, {}, still, still, still);
+  }
+  {
+    MarkerTrajectories d = distal;
+    d.positions(1, 17) = kNaN;
+    const auto nan = status(Expected::non_finite_input, "one NaN beside finite coordinates");
+    add("axis_nan", "y of D1 NaN in frame 4", d, std::nullopt, {}, nan, nan, nan);
+  }
+  {
+    const auto one = status(Expected::too_few_points, "one frame shows no motion");
+    MarkerTrajectories d = distal;
+    d.positions = distal.frame(0);
+    add("axis_one_frame", "a single frame", d, std::nullopt, {}, one, one, one);
+  }
+  {
+    std::vector<Eigen::Vector2d> angles;
+    for (int k = 0; k < 40; ++k) {
+      const double t = 4 * pi * k / 40;
+      angles.emplace_back(25 * deg * std::sin(t),
+                          15 * deg * (std::sin(1.5 * t + 0.4) - std::sin(0.4)));
+    }
+    const auto any = status(Expected::finite, "a single axis does not describe a 2R motion");
+    add("axis_two_axis_exact", "2R chain, 40 frames of combined motion (both joints move)",
+        gen::distal_trajectories(scene, angles, true), std::nullopt, scene.axis, any, any, correct);
+  }
+  return only(std::move(cases), options.only);
+}
+
 std::vector<ExpectationOverride> expectation_overrides() {
   const auto finite = [](std::string_view why) { return status(Expected::finite, why); };
   const auto runaway = Expectation{.outcome = Expected::correct_or_fail,
@@ -549,6 +647,33 @@ Expectation expectation_for(const AdversarialCase3& c, const Circle3Method& meth
 
 Expectation expectation_for(const AdversarialCase3& c, const PlaneMethod& /*method*/) {
   return c.plane;  // no plane method has an exception (the overrides name 2D methods)
+}
+
+Expectation expectation_for(const AdversarialAxisCase& c, const AxisMethod& method) {
+  if (method.axes == 2) return c.two_axis;
+  return method.pose_based ? c.pose_based : c.point_based;
+}
+
+Verdict judge(const AdversarialAxisCase& c, const Expectation& e, const AxisFit& fit) {
+  Verdict v;
+  const FitSummary& s = fit.summary;
+  if (s.output_written) {
+    v.finite = fit.axis.point.allFinite() && fit.axis.direction.allFinite() &&
+               (!fit.second ||
+                (fit.second->axis.point.allFinite() && fit.second->axis.direction.allFinite()));
+    v.rms_distance = fit.rms_residual;
+    if (c.truth.direction.allFinite()) {
+      const Eigen::Vector3d d = c.truth.direction.normalized();
+      const Eigen::Vector3d nearest = c.truth.point + d * d.dot(c.reference - c.truth.point);
+      v.center_error = (fit.axis.point - nearest).norm();
+      v.normal_error = angle_between_lines(fit.axis.direction, d);
+      v.checked = e.outcome == Expected::correct;
+      v.correct =
+          s.ok() && v.center_error <= e.center_tolerance && v.normal_error <= e.normal_tolerance;
+    }
+  }
+  decide(e, s, v, kNaN, kNaN);
+  return v;
 }
 
 Verdict judge(const AdversarialCase2& c, const Expectation& e, const Circle2Fit& fit) {

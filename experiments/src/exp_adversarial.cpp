@@ -49,6 +49,19 @@ std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circl
       row("circle3", m.name, c.name, c.points.cols(), e, fit.summary, judge(c, e, fit), t);
     }
   }
+  const std::vector<AxisMethod> axis = make_axis_methods(plane_methods(), circle3);
+  for (const AdversarialAxisCase& c : axis_corpus(options)) {
+    const AxisInput input{.distal = &c.distal,
+                          .proximal = c.proximal ? &*c.proximal : nullptr,
+                          .reference = c.reference};
+    for (const AxisMethod& m : axis) {
+      const Expectation e = expectation_for(c, m);
+      const auto t0 = Clock::now();
+      const AxisFit fit = m.fit(input);
+      const double t = seconds(t0);
+      row("axis", m.name, c.name, c.distal.positions.cols(), e, fit.summary, judge(c, e, fit), t);
+    }
+  }
   return rows;
 }
 

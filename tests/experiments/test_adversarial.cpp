@@ -98,6 +98,7 @@ TEST(Adversarial, CoversEveryRegisteredMethodOnEveryCase) {
   EXPECT_EQ(count("circle2"), circle2_methods().size() * circle2_corpus(small).size());
   EXPECT_EQ(count("plane"), plane_methods().size() * circle3_corpus(small).size());
   EXPECT_EQ(count("circle3"), circle3_methods().size() * circle3_corpus(small).size());
+  EXPECT_EQ(count("axis"), axis_methods().size() * axis_corpus(small).size());
 }
 
 // The expectations are not vacuous: the exactly-stated cases give their status, and the
@@ -113,6 +114,14 @@ TEST(Adversarial, KeyCasesHaveTheirSpecificOutcome) {
     }
     if (r.case_name == "all_equal" || r.case_name == "collinear") {
       EXPECT_EQ(r.summary.status, FitStatus::degenerate_input);
+    }
+    if (r.family == "axis" &&
+        (r.case_name == "axis_exact_hinge" || r.case_name == "axis_missing_markers") &&
+        r.method != "two-axis") {
+      EXPECT_TRUE(r.verdict.correct);
+    }
+    if (r.family == "axis" && r.method == "two-axis" && r.case_name == "axis_two_axis_exact") {
+      EXPECT_TRUE(r.verdict.correct);
     }
     if (r.case_name == "w_example" &&
         (r.method == "chernov-lesort" || r.method == "projected:chernov-lesort")) {

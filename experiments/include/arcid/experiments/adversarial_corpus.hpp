@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "arcid/core/markers.hpp"
+#include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace arcid::exp {
@@ -77,6 +79,23 @@ struct AdversarialCase3 {
   bool embedded = false;  // an embedded 2D case (projected:<m> then follows m's 2D overrides)
 };
 
+// A joint-axis case: marker trajectories and the axis they imply (lab frame of frame 0). The
+// expectations are per kind of method: point-based (gl, bcls, geometric-axis, arc:...),
+// pose-based single-axis (sara, att, mfha) and two-axis. `correct` means the direction within
+// normal_tolerance (rad) and the point within center_tolerance of the truth's point nearest
+// `reference`; two-axis is judged on its first axis.
+struct AdversarialAxisCase {
+  std::string name;
+  std::string description;
+  MarkerTrajectories distal;
+  std::optional<MarkerTrajectories> proximal;
+  Axis3 truth;  // NaN when the case has no true axis
+  Eigen::Vector3d reference{kNaN, kNaN, kNaN};
+  Expectation point_based;
+  Expectation pose_based;
+  Expectation two_axis;
+};
+
 struct CorpusOptions {
   // Points of the large case (a noisy full circle). 10⁶ per issue 9; lower it for slow builds
   // (sanitizers) or quick runs.
@@ -90,6 +109,9 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options = {});
 // Every 2D case embedded in a tilted plane (same names), then the 3D-only cases.
 std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options = {});
 
+// The joint-axis cases, in a fixed order (exact data, no seed needed).
+std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options = {});
+
 // The documented exceptions (method × case) to the case defaults.
 std::vector<ExpectationOverride> expectation_overrides();
 
@@ -99,6 +121,7 @@ std::vector<ExpectationOverride> expectation_overrides();
 Expectation expectation_for(const AdversarialCase2& c, const Circle2Method& method);
 Expectation expectation_for(const AdversarialCase3& c, const Circle3Method& method);
 Expectation expectation_for(const AdversarialCase3& c, const PlaneMethod& method);
+Expectation expectation_for(const AdversarialAxisCase& c, const AxisMethod& method);
 
 // What a fit did on a case, measured against the truth, and whether that meets the expectation.
 struct Verdict {
@@ -116,10 +139,13 @@ struct Verdict {
 Verdict judge(const AdversarialCase2& c, const Expectation& e, const Circle2Fit& fit);
 Verdict judge(const AdversarialCase3& c, const Expectation& e, const Circle3Fit& fit);
 Verdict judge(const AdversarialCase3& c, const Expectation& e, const PlaneFit& fit);
+// center_error: the point's error; normal_error: the direction's (rad); rms_distance: two-axis's
+// rms marker residual.
+Verdict judge(const AdversarialAxisCase& c, const Expectation& e, const AxisFit& fit);
 
 // One method on one case: what it returned, how long it took, and the verdict.
 struct AdversarialRow {
-  std::string family;  // "circle2", "plane" or "circle3"
+  std::string family;  // "circle2", "plane", "circle3" or "axis"
   std::string method;  // registry name; 3D circle methods run on the svd plane
   std::string case_name;
   Eigen::Index points = 0;
@@ -130,8 +156,9 @@ struct AdversarialRow {
 };
 
 // Every 2D method on circle2_corpus, then every plane method and every 3D circle method
-// (make_circle3_methods(circle2), on the svd plane) on circle3_corpus. Serial, so the wall
-// times are those of a lone fit.
+// (make_circle3_methods(circle2), on the svd plane) on circle3_corpus, then every joint-axis
+// method (make_axis_methods(plane_methods(), those 3D circle methods)) on axis_corpus. Serial,
+// so the wall times are those of a lone fit.
 std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circle2,
                                             const CorpusOptions& options = {});
 
