@@ -12,7 +12,6 @@ namespace {
 
 using detail::parse_double;
 using detail::split_fields;
-using detail::trim;
 
 template <int Dims>
 Eigen::Matrix<double, Dims, Eigen::Dynamic> read_file(const std::string& path) {
@@ -39,11 +38,7 @@ Eigen::MatrixXd read_points_csv(std::istream& in, int dims, const std::string& s
   bool seen_content = false;
   while (std::getline(in, raw)) {
     ++line_number;
-    std::string_view line = raw;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-    line = trim(line);
+    const std::string_view line = detail::content_of(raw);
     if (line.empty()) continue;
     const auto fields = split_fields(line);
     std::vector<double> row;

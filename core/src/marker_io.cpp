@@ -78,10 +78,7 @@ MarkerTrajectories read_markers_csv(std::istream& in, const std::string& source_
   bool seen_content = false;
   while (std::getline(in, raw)) {
     ++line_number;
-    std::string_view line = raw;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    line = trim(line);
+    const std::string_view line = detail::content_of(raw);
     if (line.empty()) continue;
     const auto fields = split_fields(line);
     const auto error = [&](const std::string& what) {

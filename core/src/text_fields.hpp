@@ -30,6 +30,12 @@ inline std::optional<double> parse_double(std::string_view field) {
   return value;
 }
 
+// A line without its `#` comment and surrounding blanks (empty: nothing to read).
+inline std::string_view content_of(std::string_view line) {
+  if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  return trim(line);
+}
+
 inline std::vector<std::string_view> split_fields(std::string_view line, char delimiter = ',') {
   std::vector<std::string_view> fields;
   std::size_t start = 0;

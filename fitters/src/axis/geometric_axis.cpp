@@ -7,6 +7,7 @@
 
 #include "arcid/fitters/axis/bcls.hpp"
 #include "axis_data.hpp"
+#include "ceres_solver.hpp"
 
 namespace arcid {
 namespace {
@@ -54,11 +55,6 @@ class CircleAboutAxis final : public ceres::SizedCostFunction<2, 3, 3, 1, 1> {
   Eigen::Vector3d v_;
 };
 
-// As geometric3d's: at the rounding level of a sum of O(n) unit-size squares.
-constexpr double kFunctionTolerance = 1e-15;
-constexpr double kGradientTolerance = 1e-14;
-constexpr double kParameterTolerance = 1e-14;
-
 }  // namespace
 
 AxisFit fit_axis_geometric(const AxisInput& input, const GeometricAxisOptions& options) {
@@ -99,17 +95,10 @@ AxisFit fit_axis_geometric(const AxisInput& input, const GeometricAxisOptions& o
   }
   problem.SetParameterBlockConstant(&offset[0]);
   problem.SetManifold(a.data(), new ceres::SphereManifold<3>());
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = kFunctionTolerance;
-  solver.gradient_tolerance = kGradientTolerance;
-  solver.parameter_tolerance = kParameterTolerance;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
-  const int iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+  ceres::Solve(detail::least_squares_options(ceres::DENSE_QR, options.max_iterations), &problem,
+               &summary);
+  const int iterations = detail::iterations_of(summary);
   if (!summary.IsSolutionUsable() || summary.termination_type == ceres::FAILURE) {
     return detail::failed_axis(
         data, fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations));

@@ -6,11 +6,8 @@
 namespace arcid {
 AxisFit fit_axis_gl(const AxisInput& input) {
   detail::AxisData data;
-  if (const FitSummary s = detail::prepare_axis_data(input, {}, data); !s.ok()) {
-    return detail::failed_axis(data, s);
-  }
   detail::SphereSystem system;
-  if (const FitSummary s = detail::build_sphere_system(data, system); !s.ok()) {
+  if (const FitSummary s = detail::prepare_sphere_system(input, data, system); !s.ok()) {
     return detail::failed_axis(data, s);
   }
   const Eigen::Vector3d c = detail::hinge_centre(system, system.b);

@@ -35,6 +35,11 @@ FitSummary build_sphere_system(const AxisData& data, SphereSystem& s) {
   return fit_success("closed form", 0, kNaN);
 }
 
+FitSummary prepare_sphere_system(const AxisInput& input, AxisData& data, SphereSystem& system) {
+  if (const FitSummary s = prepare_axis_data(input, {}, data); !s.ok()) return s;
+  return build_sphere_system(data, system);
+}
+
 Eigen::Vector3d hinge_centre(const SphereSystem& s, const Eigen::Vector3d& rhs) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (int i = 1; i < 3; ++i) {

@@ -13,6 +13,7 @@
 #include "arcid/fitters/axis/sara.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "axis_data.hpp"
+#include "ceres_solver.hpp"
 
 namespace arcid {
 namespace {
@@ -97,11 +98,6 @@ Geometry start_from(const std::vector<detail::Pose>& poses, const Eigen::Vector3
   return g;
 }
 
-// As geometric-axis: at the rounding level of a sum of O(n) unit-size squares.
-constexpr double kFunctionTolerance = 1e-15;
-constexpr double kGradientTolerance = 1e-14;
-constexpr double kParameterTolerance = 1e-14;
-
 Geometry refine(const detail::AxisData& data, Geometry g, int max_iterations) {
   const Eigen::Vector3d o1 = g.p1, o2 = g.p2;
   const Eigen::Matrix<double, 3, 2> B1 = plane_basis(g.a1), B2 = plane_basis(g.a2);
@@ -118,23 +114,16 @@ Geometry refine(const detail::AxisData& data, Geometry g, int max_iterations) {
   problem.SetParameterBlockConstant(g.theta[0].data());
   problem.SetManifold(g.a1.data(), new ceres::SphereManifold<3>());
   problem.SetManifold(g.a2.data(), new ceres::SphereManifold<3>());
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_SCHUR;
-  solver.max_num_iterations = max_iterations;
-  solver.function_tolerance = kFunctionTolerance;
-  solver.gradient_tolerance = kGradientTolerance;
-  solver.parameter_tolerance = kParameterTolerance;
-  solver.logging_type = ceres::SILENT;
-  solver.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, &problem, &summary);
+  ceres::Solve(detail::least_squares_options(ceres::DENSE_SCHUR, max_iterations), &problem,
+               &summary);
   g.p1 = o1 + B1 * u1;
   g.p2 = o2 + B2 * u2;
   g.a1.normalize();
   g.a2.normalize();
   g.cost = summary.IsSolutionUsable() ? 2.0 * summary.final_cost : kNaN;
   g.termination = summary.termination_type;
-  g.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+  g.iterations = detail::iterations_of(summary);
   return g;
 }
 
