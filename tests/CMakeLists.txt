@@ -64,3 +64,11 @@ add_test(NAME reproduce.quick
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid> --reproduce)
 set_tests_properties(reports.fixture reproduce.quick PROPERTIES
   PASS_REGULAR_EXPRESSION "report: complete" TIMEOUT 900)
+
+# Every documentation reference in the repository resolves (docs/conventions.md §6), and the
+# checker finds the problems planted in its self-test.
+find_program(ARCID_PYTHON3 NAMES python3 HINTS /usr/bin REQUIRED)
+add_test(NAME docs.references
+  COMMAND ${ARCID_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_doc_refs.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.references_self_test
+  COMMAND ${ARCID_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_doc_refs.py --self-test)
