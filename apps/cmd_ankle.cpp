@@ -36,7 +36,7 @@ void print_row(const char* name, const ValueRange& computed, const ValueRange& s
 
 void print_text(const AnkleWorkspace& w, const AnkleWorkspace& s, double sd) {
   std::printf(
-      "Ankle workspace: Dul & Johnson-derived 2R model (KINEMATICS.md 1.2-1.4), right foot,\n"
+      "Ankle workspace: Dul & Johnson-derived 2R model (docs/kinematics.md §1.2-1.4), right foot,\n"
       "L = 450 mm [ASSUMP], theta_dp in [-40, 30] deg, theta_ie in [-20, 20] deg.\n"
       "Computed value, seed value in parentheses.\n\n");
   std::printf("Table 1: range of P_f (mm; X anterior, Y medial, Z up; from standing)\n");

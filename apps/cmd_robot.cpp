@@ -1,5 +1,5 @@
 // `arcid robot design|tune|trajectory`: the 2-DOF ankle robot's design check, patient tuning and
-// exercise trajectories (dissertation §3; KINEMATICS.md §2-3).
+// exercise trajectories (dissertation §3; docs/kinematics.md §2-3).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,7 +76,7 @@ std::string reading_description(StjReading r) {
   return "?";
 }
 
-// Every named assumption in force, as sentences (KINEMATICS.md §2.1 [A]).
+// Every named assumption in force, as sentences (docs/kinematics.md §2.1 [A]).
 std::vector<std::string> assumptions(const RobotGeometry& g) {
   std::ostringstream stj, heel, points, origin;
   const Eigen::Vector3d u = stj_direction(g.stj_reading, g.stj_angle_xz_deg, g.stj_angle_xy_deg);

@@ -10,7 +10,8 @@
 
 namespace arcid::cli {
 
-// {"singular_values", "rank", "noise_amplification_index", ...}: the DESIGN.md block, then the
+// {"singular_values", "rank", "noise_amplification_index", ...}: the fields of the fit3d JSON
+// contract, then the
 // condition number and the other indices. `jacobian` names the parameters of the columns.
 inline nlohmann::ordered_json observability_json(const Observability& o,
                                                  const std::string& jacobian) {

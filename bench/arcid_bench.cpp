@@ -449,7 +449,7 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
   }
   const nlohmann::ordered_json manifest = {
       {"experiment", "benchmarks"},
-      {"reproduces", "new: speed of every fitter against the one-pass moments kernel (issue 7)"},
+      {"reproduces", "new: speed of every fitter against the one-pass moments kernel"},
       {"seed", 2026},
       {"trials", 1},
       {"threads", 1},

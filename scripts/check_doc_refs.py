@@ -28,8 +28,9 @@ SKIP_DIR_PREFIXES = ("build",)
 BINARY_EXTENSIONS = {".png", ".jpg", ".jpeg", ".gif", ".pdf", ".ico", ".gz", ".zip", ".bin"}
 
 SECTION = r"\d+(?:\.\d+)*"
-# Between a file and its sections: spaces, and the comment leaders of a wrapped comment line.
-GAP = r"(?:\s|//+|#+(?=\s)|\*(?=\s))*"
+# Between a file and its sections: spaces, a closing backtick, and the comment leaders of a
+# wrapped comment line.
+GAP = r"(?:\s|`|//+|#+(?=\s)|\*(?=\s))*"
 ONE = r"§\s*" + SECTION + r"(?:\s*[-–]\s*" + SECTION + r")?"
 # `docs/x.md` followed by an optional anchor or section list.
 DOC_REF = re.compile(
@@ -173,7 +174,8 @@ SELF_TEST_FILES = {
     "good.cpp": "// docs/guide.md §1, §1.2 and docs/guide.md#plain-heading; docs/guide.md\n"
     "// wrapped: docs/guide.md\n// §1.2-1.2\n",
     "bad.cpp": "// docs/guide.md §3\n// docs/missing.md\n// docs/guide.md#nope\n"
-    "// see NOTES.md\n// ../" + "shared/x\n// issue " + "13\n// docs/guide.md §1.2-4\n",
+    "// see NOTES.md\n// ../" + "shared/x\n// issue " + "13\n// docs/guide.md §1.2-4\n"
+    "// see `docs/guide.md`\n// §9\n",
 }
 SELF_TEST_EXPECTED = [
     "bad.cpp:1: docs/guide.md has no section §3",
@@ -183,6 +185,7 @@ SELF_TEST_EXPECTED = [
     "bad.cpp:5: path outside the repository",
     "bad.cpp:6: issue-tracker reference",
     "bad.cpp:7: docs/guide.md has no section §4",
+    "bad.cpp:8: docs/guide.md has no section §9",
 ]
 
 

@@ -23,7 +23,7 @@ constexpr double kExactRelative = 1e-9;
 // The normal of a plane through exact points spanning ≥ 1° is fixed to ~ε/θ ≈ 1e-14 rad.
 constexpr double kExactNormal = 1e-9;
 // Noisy cases: a fixed seed, so each is one deterministic draw; 8 standard deviations of the KCR
-// bound leave room for the geometric fit's heavy tails on short arcs (METHODS.md §2.6).
+// bound leave room for the geometric fit's heavy tails on short arcs (docs/methods.md §3).
 constexpr double kKcrMultiple = 8.0;
 
 Eigen::Matrix2Xd arc(const Circle2& c, double start, double span, int n, bool closed = false) {
@@ -380,7 +380,7 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
     Eigen::Matrix2Xd p(2, 5);
     p << 0, 1, -1, 10, -10,  //
         2, -1.001, -1.001, 0.001, 0.001;
-    // Published to 5 digits (METHODS.md §2.6): 0.05 in centre and radius.
+    // Published to 5 digits (docs/methods.md §2.12): 0.05 in centre and radius.
     AdversarialCase2 c = make("w_example", "Chernov's W example (0,2), (±1,−1.001), (±10,0.001)", p,
                               Circle2{{0.0, -3283.3}, 3283.3}, 10,
                               {.outcome = Expected::correct,

@@ -14,7 +14,7 @@ void measure(const Circle2Fit& fit, const gen::Arc2Trial& t, const Eigen::Matrix
   r.status = fit.summary.status;
   r.iterations = fit.summary.iterations;
   const bool finite = fit.circle.center.allFinite() && std::isfinite(fit.circle.radius);
-  // METHODS.md §4.4: a fit that did not converge, is not finite, or is more than 10× too large
+  // docs/methods.md §4.4: a fit that did not converge, is not finite, or is more than 10× too large
   // counts as a failure and is kept out of the error statistics.
   r.failed = !fit.summary.ok() || !finite || fit.circle.radius > 10.0 * t.truth.radius;
   if (!finite) return;

@@ -75,7 +75,7 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
         {"uncertainty",
          "Isman & Inman ±1 SD: UAJ tilt ±4°, rotation ±7°; STJ elevation ±9°, "
          "deviation ±11° (the seed gives no intervals)"},
-        {"model", "Dul & Johnson-derived instance of KINEMATICS.md 1.2-1.4, right foot"}}}};
+        {"model", "Dul & Johnson-derived instance of docs/kinematics.md §1.2-1.4, right foot"}}}};
   write_manifest(dir, "ankle-workspace", "dissertation Tables 1-3 and Fig. 2", cfg, 0, details,
                  {"workspace.csv", "surface.csv"},
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -66,9 +66,9 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
       {"options",
        {{"grid_step_deg", options.step_deg},
         {"d_settings", "D1, D2 ∈ {min, mean, max} of the seed's ranges"},
-        {"stj_reading", "L (literal 23°/41° line-plane angles, KINEMATICS.md 2.1)"},
+        {"stj_reading", "L (literal 23°/41° line-plane angles, docs/kinematics.md §2.1)"},
         {"assumptions",
-         "KINEMATICS.md 2.1 [A]: A_i on the platform plane, z0 = −y_b, "
+         "docs/kinematics.md §2.1 [A]: A_i on the platform plane, z0 = −y_b, "
          "z1 = −u_s, P_f under the ankle, heel point on the midline at sole level"},
         {"trajectory",
          traj.ok() ? "default sine sweep (θdp 0.25 Hz, θie 0.5 Hz)" : std::string(traj.message)}}}};

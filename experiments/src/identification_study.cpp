@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// One identification pipeline: a plane method and a circle method (DESIGN.md names).
+// One identification pipeline: a plane method and a circle method (docs/conventions.md §5.1).
 struct Pipeline {
   std::string label;
   const PlaneMethod* plane;
@@ -100,7 +100,7 @@ void run_identification_study(const std::string& experiment, const std::string& 
   }
   for (const auto& p : chain) study.methods.push_back(p.label);
   study.options = {
-      {"model", "Dul & Johnson-derived ankle model (KINEMATICS.md 1.2-1.4), right foot"},
+      {"model", "Dul & Johnson-derived ankle model (docs/kinematics.md §1.2-1.4), right foot"},
       {"marker", "P8 = P_f + (0, -140, 0) mm in foot coordinates [ASSUMP]"},
       {"protocol",
        {{"dp_points", protocol.dp_count},

@@ -12,9 +12,9 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 const DhFrame kKneeFrame{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
                          Eigen::Vector3d::UnitZ()};
 
-// The right-foot chain built from the axis lines (KINEMATICS.md 1.4): the knee row to the UAJ,
-// the UAJ row to the STJ, the STJ row to the D-H foot frame at P_f (α = 0), and a tool transform
-// to the foot frame (origin P_f, parallel to the shank frame at standing).
+// The right-foot chain built from the axis lines (docs/kinematics.md §1.4): the knee row to the
+// UAJ, the UAJ row to the STJ, the STJ row to the D-H foot frame at P_f (α = 0), and a tool
+// transform to the foot frame (origin P_f, parallel to the shank frame at standing).
 DhChain right_chain(const AnkleParameters& p) {
   const Eigen::Vector3d pf(p.shank_length, 0.0, 0.0);
   const std::array<Axis3, 2> axes{Axis3{pf + p.uaj_point_from_pf, p.uaj_direction.normalized()},
@@ -53,11 +53,12 @@ Eigen::VectorXd joint_vector(const AnkleAngles& a) {
 
 AnkleParameters AnkleParameters::dul_johnson() {
   AnkleParameters p;
-  // KINEMATICS.md 1.2 [DER]: unit directions in the knee frame; the + sign of u2 makes
+  // docs/kinematics.md §1.2 [DER]: unit directions in the knee frame; the + sign of u2 makes
   // +θie eversion.
   p.uaj_direction = Eigen::Vector3d(0.12789, 0.60542, -0.78556).normalized();
   p.stj_direction = Eigen::Vector3d(0.35593, 0.92427, 0.13796).normalized();
-  // KINEMATICS.md 1.3 [DER]: the UAJ 57.6 mm above and 12 mm behind P_f, the STJ close to P_f.
+  // docs/kinematics.md §1.3 [DER]: the UAJ 57.6 mm above and 12 mm behind P_f, the STJ near
+  // P_f.
   p.uaj_point_from_pf = Eigen::Vector3d(-57.6, 12.0, -0.1);
   p.stj_point_from_pf = Eigen::Vector3d(-1.9, 1.7, -6.8);
   return p;

@@ -35,7 +35,7 @@ constexpr std::array kSections{
                     &render_ankle_workspace},
     SectionRenderer{"robot-design", "The 2-DOF ankle robot: design check (sec. 3.3)",
                     &render_robot_design},
-    SectionRenderer{"adversarial", "Adversarial inputs: every method on the corpus (issue 9)",
+    SectionRenderer{"adversarial", "Adversarial inputs: every method on the corpus",
                     &render_adversarial},
     SectionRenderer{"mpi-scaling", "Scaling of a run over threads and MPI ranks",
                     &render_mpi_scaling},

@@ -64,8 +64,9 @@ void render_ankle_workspace(const SectionContext& ctx) {
   ctx.doc.heading(3, "Finding");
   notes.push_back(
       "Tables 1, 2 and the axis angles are reproduced by the Dul & Johnson-derived model "
-      "(KINEMATICS.md 1.2-1.3: Table 2 within its rounding, Table 1 within ~1.4 mm). Table 3 is "
-      "not reproducible: the seed gives neither the uncertainty intervals nor which parameters "
+      "(docs/kinematics.md §1.2-1.3: Table 2 within its rounding, Table 1 within ~1.4 mm). "
+      "Table 3 is not reproducible (docs/kinematics.md §1.6): the seed gives neither the "
+      "uncertainty intervals nor which parameters "
       "vary, and its Y range does not even contain its own Table 1 range; our numbers use "
       "Isman & Inman ±1 SD on the axis directions.");
   ctx.doc.bullets(notes);

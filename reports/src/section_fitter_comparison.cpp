@@ -122,7 +122,7 @@ void render_fitter_comparison(const SectionContext& ctx) {
   ctx.doc.bullets(findings);
   ctx.doc.paragraph(
       "Whether the seed's conclusion holds depends on the statistic: on a 60° arc with σ/R = 0.06 "
-      "the errors are heavy-tailed (METHODS.md §0), so rankings by mean and by median differ. "
+      "the errors are heavy-tailed (docs/methods.md §3), so rankings by mean and by median differ. "
       "Exact-arithmetic identities explain equal rows: Kasa ≡ Thomas–Chan, and LM, trust region "
       "and Landau converge to the same geometric minimum (differing only in iterations and time).");
 }

@@ -33,8 +33,8 @@ void render_robot_design(const SectionContext& ctx) {
   findings.push_back("Leg lengths [" + fmt(value("geometry", "leg_length_min"), 3) + ", " +
                      fmt(value("geometry", "leg_length_max"), 3) +
                      "] m against the seed's [0.31, 0.56] m; the difference comes from the "
-                     "assumed platform placement (KINEMATICS.md 2.1 [A]), which the seed does "
-                     "not give.");
+                     "assumed platform placement (docs/kinematics.md §2.1 [A]), which the "
+                     "seed does not give.");
   const bool singular = value("constrained", "singular_inside_workspace") > 0.5;
   findings.push_back(
       std::string("Constrained mode (the twists the passive chain allows, J_q = J⁻¹S): ") +

@@ -1,4 +1,4 @@
-# CLI contract tests: exit codes, JSON fields, line-numbered input errors (DESIGN.md).
+# CLI contract tests: exit codes, JSON fields, line-numbered input errors (docs/conventions.md §4).
 set(CLI_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set(DATA ${PROJECT_SOURCE_DIR}/data)
 set(FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)

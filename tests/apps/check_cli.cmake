@@ -1,6 +1,6 @@
 # Runs PROGRAM with ARGS (a ;-list), optionally feeding STDIN from a file, and checks the exit
 # code and regular expressions on stdout and stderr. An empty stdout is required when the
-# expected exit code is 2 (DESIGN.md: nothing on stdout for bad usage or input).
+# expected exit code is 2 (docs/conventions.md §4: nothing on stdout for bad usage or input).
 set(input_args)
 if(STDIN)
   set(input_args INPUT_FILE ${STDIN})

@@ -32,7 +32,7 @@ TEST(Normalization, SurvivesHugeOffsets) {
 }
 
 // Spreads whose squares overflow (1e300) or leave the normal range (1e-300): the same centroid
-// and scale as the unit-size data, scaled (issue 9 corpus: magnitude_1e±300 were reported as
+// and scale as the unit-size data, scaled (adversarial corpus: magnitude_1e±300 were reported as
 // coincident).
 TEST(Normalization, SpreadsBeyondTheRangeOfSquares) {
   Eigen::Matrix2Xd p(2, 4);

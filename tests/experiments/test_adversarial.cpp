@@ -1,4 +1,4 @@
-// The adversarial corpus (issue 9) against every registered 2D, plane and 3D circle method: each
+// The adversarial corpus against every registered 2D, plane and 3D circle method: each
 // case's expected outcome (experiments/adversarial_corpus.hpp) for each method, so no method
 // crashes, labels a non-finite result ok, or returns a wrong circle as ok. Speed is not asserted.
 #include <gtest/gtest.h>

@@ -15,7 +15,7 @@ namespace {
 using std::numbers::pi;
 
 TEST(Kcr2, MatchesTheDissertationSettingTable) {
-  // METHODS.md §4.3: 60° arc, σ = 0.06, R = 1, evenly spaced including the endpoints.
+  // docs/methods.md §4.3: 60° arc, σ = 0.06, R = 1, evenly spaced including the endpoints.
   const Circle2 truth{{0, 0}, 1.0};
   struct Row {
     int n;

@@ -45,7 +45,7 @@ TEST(Stats, MedianStandardErrorOfUniformGrid) {
 }
 
 TEST(Stats, ChiSquaredMedians) {
-  EXPECT_NEAR(chi_squared_median(3), 2.366, 5e-4);  // METHODS.md §4.4
+  EXPECT_NEAR(chi_squared_median(3), 2.366, 5e-4);  // docs/methods.md §4.4
   EXPECT_NEAR(chi_squared_median(2), 2.0 * std::log(2.0), 1e-6);
   EXPECT_NEAR(chi_squared_median(10), 9.342, 0.01);  // tables: 9.3418
 }

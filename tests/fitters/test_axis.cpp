@@ -178,7 +178,7 @@ TEST(IdentifyTwoAxes, UncertaintyMatchesMonteCarlo) {
   const Chain2R c = ankle_like_chain();
   const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 66);
   const Eigen::Matrix3Xd ie = c.arc(false, -20 * kDeg, 20 * kDeg, 41);
-  const double sigma = 0.4;  // mm (KINEMATICS.md §4.2, the digitizer reading)
+  const double sigma = 0.4;  // mm (docs/kinematics.md §4.2, the digitizer reading)
   const std::uint64_t seed = test::seed_for("UncertaintyMatchesMonteCarlo");
   constexpr int kTrials = 400;
   std::vector<double> angle, distance, a1;

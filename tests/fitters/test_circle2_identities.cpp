@@ -1,4 +1,4 @@
-// Identities between the 2D fitters that hold in exact arithmetic (METHODS.md §0): Kåsa ≡
+// Identities between the 2D fitters that hold in exact arithmetic (docs/methods.md §3): Kåsa ≡
 // Thomas–Chan, Pratt and Hyper share centre and η, and the three geometric fitters converge to
 // the same minimum. Plus the behaviours only some methods have (raw power sums, iteration caps,
 // runaways, Karimäki's correction).
@@ -90,7 +90,7 @@ TEST(Circle2Identities, PrattAndHyperShareCentreAndEta) {
     // The same generalized eigenvalue η (final_cost, normalized units) ...
     const double eta = hyper.summary.final_cost;
     EXPECT_NEAR(pratt.summary.final_cost, eta, 1e-9 * eta);
-    // ... and R_P² − R_H² = 4η in normalized units (METHODS.md §5). The difference is ~σ² of
+    // ... and R_P² − R_H² = 4η in normalized units (docs/methods.md §3). The difference is ~σ² of
     // R², so rounding of R² (~1e-15·R²) limits it: 1e-9 relative to 4η·s² ≈ 4σ².
     const double diff =
         pratt.circle.radius * pratt.circle.radius - hyper.circle.radius * hyper.circle.radius;
@@ -207,8 +207,8 @@ TEST(Circle2Identities, IterationCapGivesMaxIterationsWithAnEstimate) {
 }
 
 TEST(Circle2Identities, RunawayFromTheWrongSideIsNeverOk) {
-  // Chernov's "W example" (METHODS.md §2.6): the algebraic starts lie on the wrong side of a flat
-  // sample and plain geometric descent drifts towards a line, or (from Kåsa) stops at a local
+  // Chernov's "W example" (docs/methods.md §2.12): the algebraic starts lie on the wrong side of a
+  // flat sample and plain geometric descent drifts towards a line, or (from Kåsa) stops at a local
   // minimum that fits worse than a straight line. Neither is a finite circle worth reporting.
   Eigen::Matrix2Xd p(2, 5);
   p << 0, 1, -1, 10, -10,  //
@@ -242,8 +242,8 @@ TEST(Circle2Identities, ThomasRawPowerSumsLoseAccuracyFarFromTheOrigin) {
   EXPECT_LT((centred.circle.center - truth.center).norm(), 1e-9);
   EXPECT_NEAR(centred.circle.radius, 1.0, 1e-9);
   // Raw sums of x³ ~ 1e15 cancel to leave the O(1) geometry with ~1e15·ε ≈ 0.1 of absolute
-  // error per sum (METHODS.md §2.9 reports an error of ~1e2). Either the result is visibly wrong
-  // (≥ 1e-3, six orders worse than centred) or the fit rejects it.
+  // error per sum (docs/methods.md §2.9 reports an error of ~1e2). Either the result is visibly
+  // wrong (≥ 1e-3, six orders worse than centred) or the fit rejects it.
   if (uncentred.summary.output_written) {
     EXPECT_GT(
         (uncentred.circle.center - truth.center).norm() + std::abs(uncentred.circle.radius - 1.0),

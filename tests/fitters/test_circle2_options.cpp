@@ -127,10 +127,10 @@ TEST(Circle2Options, ThomasRawPowerSumsAreExactNearTheOrigin) {
 }
 
 TEST(Circle2Options, WeightedRiemannIsTheSwflAlgebraicFit) {
-  // METHODS.md §2.5: with weights (1 + z)² the sphere-plane residuals equal the planar algebraic
-  // residuals P = A·z + B·u + C·v + D and ‖n‖² = (A − D)² + B² + C², so the weighted fit is the
-  // algebraic fit with that constraint on the data centred and scaled to ⟨z⟩ = ¼. Solved here
-  // independently as the generalized eigenproblem N𝐀 = μM𝐀 (largest μ = 1/smallest η).
+  // docs/methods.md §2.5: with weights (1 + z)² the sphere-plane residuals equal the planar
+  // algebraic residuals P = A·z + B·u + C·v + D and ‖n‖² = (A − D)² + B² + C², so the weighted fit
+  // is the algebraic fit with that constraint on the data centred and scaled to ⟨z⟩ = ¼. Solved
+  // here independently as the generalized eigenproblem N𝐀 = μM𝐀 (largest μ = 1/smallest η).
   const Eigen::Matrix2Xd p = test::add_noise(
       test::arc_points(Circle2{{4.0, -1.0}, 3.0}, 0.5, 2.5, 30), 0.1, test::seed_for("swfl"));
   const Normalization2 norm = compute_normalization<2>(p);
@@ -161,9 +161,9 @@ TEST(Circle2Options, WeightedRiemannIsTheSwflAlgebraicFit) {
 }
 
 TEST(Circle2Options, RiemannDependsOnTheSphereScale) {
-  // The sphere map is not scale-invariant (METHODS.md §2.5): on noisy data the estimate depends
-  // on where on the sphere the points land, i.e. on mean_square_radius. (It is equivariant for a
-  // fixed option, because the data are normalized first: VariantsAreEquivariant.)
+  // The sphere map is not scale-invariant (docs/methods.md §2.5): on noisy data the estimate
+  // depends on where on the sphere the points land, i.e. on mean_square_radius. (It is equivariant
+  // for a fixed option, because the data are normalized first: VariantsAreEquivariant.)
   const Eigen::Matrix2Xd p = test::add_noise(
       test::arc_points(Circle2{{0.0, 0.0}, 1.0}, 0.0, pi / 2, 20), 0.05, test::seed_for("scale"));
   RiemannOptions big;

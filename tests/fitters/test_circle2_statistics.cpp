@@ -1,5 +1,5 @@
 // Seeded statistical checks of the 2D fitters: the essential radius bias of Al-Sharadqah &
-// Chernov (METHODS.md §5) and Karimäki's covariance against the KCR bound and a Monte Carlo
+// Chernov (docs/methods.md §5) and Karimäki's covariance against the KCR bound and a Monte Carlo
 // spread. Trials are few enough to keep the binary fast and many enough that each check can fail.
 #include <gtest/gtest.h>
 
@@ -38,10 +38,10 @@ struct Sample {
 };
 
 TEST(Circle2Statistics, EssentialRadiusBiasOnAFullCircle) {
-  // METHODS.md §5: n = 400 evenly spaced points on a full circle, σ = 0.05, R = 1. The essential
-  // bias of R̂ is k·σ²/R with k = ½ (geometric), 1 (Taubin), 2 (Pratt), 0 (Hyper). The rest is
-  // O(σ²/n) and O(σ⁴/R³): with coefficients up to ~20 (Pratt's Monte Carlo mean is 1.97, not 2)
-  // that is ≤ 20/n = 0.05 units of σ²/R, and σ²/R² = 0.0025; we allow kModel = 0.05 for it.
+  // docs/methods.md §5: n = 400 evenly spaced points on a full circle, σ = 0.05, R = 1. The
+  // essential bias of R̂ is k·σ²/R with k = ½ (geometric), 1 (Taubin), 2 (Pratt), 0 (Hyper). The
+  // rest is O(σ²/n) and O(σ⁴/R³): with coefficients up to ~20 (Pratt's Monte Carlo mean is 1.97,
+  // not 2) that is ≤ 20/n = 0.05 units of σ²/R, and σ²/R² = 0.0025; we allow kModel = 0.05 for it.
   // Per trial sd(R̂) ≈ σ/√n = 0.0025 = 1 unit of σ²/R, so 4000 trials give a standard error of
   // ~0.016 units, and the tolerance is 4 SE + kModel ≈ 0.11 (the SE is the sample's own):
   // adjacent k differ by ≥ 0.5, more than four tolerances, so a wrong bias fails.
@@ -78,7 +78,7 @@ TEST(Circle2Statistics, EssentialRadiusBiasOnAFullCircle) {
 }
 
 // KCR covariance of (a, b, R) for isotropic noise σ: σ²(JᵀJ)⁻¹, J_i = (−cos θ_i, −sin θ_i, −1)
-// at the true circle (METHODS.md §4.1).
+// at the true circle (docs/methods.md §4.1).
 Eigen::Matrix3d kcr(const Eigen::Matrix2Xd& exact, const Circle2& truth, double sigma) {
   Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
   for (Eigen::Index i = 0; i < exact.cols(); ++i) {

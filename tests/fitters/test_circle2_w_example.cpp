@@ -1,6 +1,6 @@
-// Chernov's "W example" (METHODS.md §2.6): five points on which plain LM from an algebraic start
-// lies on the wrong side of a flat sample and runs away to an ever larger circle. The geometric
-// optimum is the circle with centre (0, −3283.3), R = 3283.3 below the points.
+// Chernov's "W example" (docs/methods.md §2.12): five points on which plain LM from an algebraic
+// start lies on the wrong side of a flat sample and runs away to an ever larger circle. The
+// geometric optimum is the circle with centre (0, −3283.3), R = 3283.3 below the points.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -29,9 +29,9 @@ double geometric_cost(const Eigen::Matrix2Xd& p, const Circle2& c) {
   return ((p.colwise() - c.center).colwise().norm().array() - c.radius).square().sum();
 }
 
-// The published optimum is quoted to 5 digits (METHODS.md §2.6), so 0.05 in centre and radius,
-// i.e. 1.5e-5 relative: far below any other stationary point's distance and above the quote's
-// rounding.
+// The published optimum is quoted to 5 digits (docs/methods.md §2.12), so 0.05 in centre and
+// radius, i.e. 1.5e-5 relative: far below any other stationary point's distance and above the
+// quote's rounding.
 constexpr double kQuoted = 0.05;
 
 // Every start, including Kåsa's small circle (centre (0, 0.35), R = 6.46), whose descent ends at
@@ -93,8 +93,8 @@ TEST(Circle2WExample, PlainGeometricFitsNeverReturnARunawayCircleAsOk) {
 }
 
 // The same five points in a tilted plane in space: geometric3d's start (projected:hyper) lies
-// above them and Ceres ran away to R ≈ 1e6, labelled ok (issue 9 corpus); it now retries from
-// the Chernov–Lesort fit in the plane.
+// above them and Ceres ran away to R ≈ 1e6, labelled ok (found by the adversarial corpus); it now
+// retries from the Chernov–Lesort fit in the plane.
 TEST(Circle2WExample, Geometric3dFindsTheOptimumInATiltedPlane) {
   const Eigen::Matrix3d Q =
       Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();

@@ -1,4 +1,4 @@
-// Termination of every iterative fitter (issue 9): an iteration cap that is honoured and reported,
+// Termination of every iterative fitter: an iteration cap that is honoured and reported,
 // a damping parameter that can neither underflow to 0 nor grow without bound, and a status for
 // every exit.
 #include <gtest/gtest.h>

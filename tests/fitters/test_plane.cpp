@@ -122,7 +122,7 @@ TEST(PlaneIdentification, TruncatedSvdDropsExactlyTheGaugeDirection) {
     SCOPED_TRACE(scaling ? "column-scaled" : "unscaled");
     EXPECT_EQ(o.rank, 3);
     ASSERT_EQ(o.null_space.cols(), 1);
-    // The vanishing direction is (A,B,C,D) itself: the scale gauge, as KINEMATICS.md §4.3 says.
+    // The vanishing direction is (A,B,C,D) itself: the scale gauge (docs/methods.md §7.2).
     Eigen::Vector4d abcd;
     abcd << fit.plane.normal, -fit.plane.offset;
     EXPECT_NEAR(std::abs(o.null_space.col(0).dot(abcd.normalized())), 1.0, 1e-10);

@@ -19,15 +19,15 @@ double deg(double rad) { return rad / kRadPerDeg; }
 
 TEST(AnkleModel, AnglesBetweenAxesMatchTheSeed) {
   const AnkleModel model;
-  // The seed prints 38.23° and 60.21°; KINEMATICS.md 1.2 recovers 38.227° and 60.217° (the seed
-  // truncates the second), so allow one unit of the seed's last digit.
+  // The seed prints 38.23° and 60.21°; docs/kinematics.md §1.2 recovers 38.227° and 60.217° (the
+  // seed truncates the second), so allow one unit of the seed's last digit.
   EXPECT_NEAR(model.knee_uaj_angle_deg(), 38.23, 0.01);
   EXPECT_NEAR(model.uaj_stj_angle_deg(), 60.21, 0.01);
 }
 
 TEST(AnkleModel, DhRowsMatchTheTableOfKinematicsSection14) {
-  // KINEMATICS.md 1.4 (L = 450 mm). That table comes from the unrounded fit; the instance here
-  // uses the 5-digit directions and 0.1 mm positions of 1.2-1.3, which moves the rows by up to
+  // docs/kinematics.md §1.4 (L = 450 mm). That table comes from the unrounded fit; the instance
+  // here uses the 5-digit directions and 0.1 mm positions of 1.2-1.3, which moves the rows by up to
   // 0.004° and 0.02 mm.
   const AnkleModel model;
   const std::array<std::array<double, 4>, 3> table{{{-11.929, 117.79, 381.45, -141.775},
@@ -94,7 +94,7 @@ TEST(AnkleModel, SeedSignConventions) {
 
 TEST(AnkleModel, OrientationRangesReproduceTable2) {
   // Table 2 (seed) on a 0.5° grid of the full input ranges; the extremes lie on the boundary of
-  // the input box, which the grid contains. KINEMATICS.md 1.2: model − table ≤ 0.005°.
+  // the input box, which the grid contains. docs/kinematics.md §1.2: model − table ≤ 0.005°.
   const AnkleModel model;
   std::array<double, 3> lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
   for (double dp = -40; dp <= 30; dp += 0.5) {
@@ -117,7 +117,7 @@ TEST(AnkleModel, OrientationRangesReproduceTable2) {
 
 TEST(AnkleModel, PositionRangesReproduceTable1) {
   // Table 1 (seed) in its axes: X = −y (anterior), Y = +z (medial), Z = −x (up), relative to P_f
-  // at standing (KINEMATICS.md 1.3). The stated agreement is 1.4 mm; the positions of 1.3 are
+  // at standing (docs/kinematics.md §1.3). The stated agreement is 1.4 mm; the positions of 1.3 are
   // rounded to 0.1 mm, so the bound is 1.4 mm plus that rounding.
   const AnkleModel model;
   const Eigen::Vector3d p0 = model.p_f({});
@@ -183,8 +183,8 @@ TEST(AnkleModel, UajToStjRowIsTheChainRowAtThePose) {
 }
 
 TEST(AnkleModel, ShankLengthMovesOnlyTheKneeRowAndTheUajOffset) {
-  // KINEMATICS.md 1.4 says only row 1 depends on L; d of the UAJ row does too, because the foot of
-  // the knee–UAJ common normal slides along the UAJ when the UAJ moves along x.
+  // docs/kinematics.md §1.4 says only row 1 depends on L; d of the UAJ row does too, because the
+  // foot of the knee–UAJ common normal slides along the UAJ when the UAJ moves along x.
   AnkleParameters p = AnkleParameters::dul_johnson();
   p.shank_length = 400.0;
   const AnkleModel shorter(p);

@@ -25,13 +25,13 @@ void expect_ranges_near(const PositionRanges& a, const PositionRanges& b, double
 }
 
 TEST(AnkleWorkspace, Table1WithinTheStatedTolerance) {
-  // KINEMATICS.md 1.3: the model reproduces Table 1 to 1.4 mm (inputs rounded to 0.1 mm).
+  // docs/kinematics.md §1.3: the model reproduces Table 1 to 1.4 mm (inputs rounded to 0.1 mm).
   const PositionRanges t1 = pf_position_ranges(AnkleModel{});
   expect_ranges_near(t1, seed_ankle_workspace().table1, 1.45);
 }
 
 TEST(AnkleWorkspace, Table2WithinItsRounding) {
-  // KINEMATICS.md 1.2: model − Table 2 ≤ 0.005° (the table has two decimals).
+  // docs/kinematics.md §1.2: model − Table 2 ≤ 0.005° (the table has two decimals).
   const OrientationRanges t2 = foot_orientation_ranges(AnkleModel{});
   const OrientationRanges s = seed_ankle_workspace().table2;
   EXPECT_NEAR(t2.roll.min, s.roll.min, 0.005);

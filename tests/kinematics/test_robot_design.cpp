@@ -17,7 +17,7 @@ TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
   const DesignCheck c = run_design_check(seed_robot_geometry());
   const SeedDesignValues seed;
   EXPECT_EQ(c.poses, 71 * 41 * 9);
-  // KINEMATICS.md §3.3: max √λmax(C) = 0.2096 m (4 printed digits).
+  // docs/kinematics.md §3.3: max √λmax(C) = 0.2096 m (4 printed digits).
   EXPECT_NEAR(c.a_omega_max, 0.2096, 5e-5);
   // The seed prints 675 N and 2.1 m/s: agreement to half a unit of the last printed digit.
   EXPECT_NEAR(c.seed_min_actuator_force, seed.min_actuator_force, 0.5);
@@ -25,7 +25,7 @@ TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
   // The bounds are the definitions applied to a_ω.
   EXPECT_DOUBLE_EQ(c.seed_min_actuator_speed, 10.0 * c.a_omega_max);
   EXPECT_DOUBLE_EQ(c.seed_min_actuator_force, 200.0 / c.a_omega_max / std::numbers::sqrt2);
-  // The extreme lies on the boundary of the D box (KINEMATICS.md §3.4).
+  // The extreme lies on the boundary of the D box (docs/kinematics.md §3.4).
   const RobotGeometry g = seed_robot_geometry();
   EXPECT_TRUE(c.at_a_omega_max.d1 != g.d1_mean || c.at_a_omega_max.d2 != g.d2_mean);
   EXPECT_LT(c.a_omega_max_lowest, c.a_omega_max);
@@ -44,7 +44,8 @@ TEST(RobotDesign, IsDeterministicAndTwoDegreesAgreeWithOne) {
   coarse.step_deg = 2.0;
   const DesignCheck c = run_design_check(g, coarse);
   EXPECT_EQ(c.poses, 36 * 21 * 9);
-  // KINEMATICS.md §3.4: a 2° grid agrees with 1° to 1e-4 (the extremes sit on grid nodes of both).
+  // docs/kinematics.md §3.4: a 2° grid agrees with 1° to 1e-4 (the extremes sit on nodes of
+  // both grids).
   EXPECT_NEAR(c.a_omega_max, a.a_omega_max, 1e-4);
   EXPECT_NEAR(c.leg_length.lo, a.leg_length.lo, 1e-4);
   EXPECT_NEAR(c.leg_length.hi, a.leg_length.hi, 1e-4);
@@ -101,7 +102,7 @@ TEST(RobotDesign, SingularCurveInsideTheWorkspace) {
 }
 
 TEST(RobotDesign, ConstrainedSpeedOfKinematicsNotes) {
-  // KINEMATICS.md §3.3, S reading: global max of ‖L̇‖/‖ω‖ = 0.253 m → 2.53 m/s for 10 rad/s.
+  // docs/kinematics.md §3.3, S reading: global max of ‖L̇‖/‖ω‖ = 0.253 m → 2.53 m/s for 10 rad/s.
   RobotGeometry g = seed_robot_geometry();
   g.stj_reading = StjReading::elevation;
   const DesignCheck c = run_design_check(g);

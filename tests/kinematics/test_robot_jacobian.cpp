@@ -158,7 +158,7 @@ TEST(RobotJacobian, ConstrainedStaticsByVirtualWorkAndSpeedRatioByBruteForce) {
 }
 
 TEST(RobotJacobian, NeutralConstrainedJacobianOfKinematicsNotes) {
-  // KINEMATICS.md §2.5, S reading, mean D: J_q ≈ [[0.154, 0.066], [0.154, 0.047]] m,
+  // docs/kinematics.md §2.5, S reading, mean D: J_q ≈ [[0.154, 0.066], [0.154, 0.047]] m,
   // σ = 0.232 and 0.0125 m; 200 N·m about the STJ alone needs ≈ ±10.6 kN per actuator.
   const RobotState s = robot_state(geometry(StjReading::elevation, 0.0483, 0.0729), {0, 0});
   Eigen::Matrix2d printed;
@@ -173,7 +173,8 @@ TEST(RobotJacobian, NeutralConstrainedJacobianOfKinematicsNotes) {
 }
 
 TEST(RobotJacobian, DeterminantChangesSignInsideTheWorkspace) {
-  // KINEMATICS.md §2.5: det J_q changes sign near θ_dp ≈ 10-25° in all three readings at mean D.
+  // docs/kinematics.md §2.5: det J_q changes sign near θ_dp ≈ 10-25° in all three readings at
+  // mean D.
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     const RobotGeometry g = geometry(r, 0.0483, 0.0729);
     const double at0 = robot_state(g, {0, 0}).constrained_jacobian.determinant();

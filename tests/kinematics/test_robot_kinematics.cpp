@@ -1,4 +1,4 @@
-// Robot geometry, D-H chain and position kinematics against KINEMATICS.md §2.1-2.3 and against
+// Robot geometry, D-H chain and position kinematics against docs/kinematics.md §2.1-2.3 and against
 // independent forms of the same model.
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ namespace arcid {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-// KINEMATICS.md prints 4 decimals: half a unit of the last place.
+// docs/kinematics.md §2.3 prints 4 decimals: half a unit of the last place.
 constexpr double kPrinted4 = 5e-5;
 // and angles to 0.01° (θ°, α) or 0.001° for the neutral offsets where 2 decimals are given.
 constexpr double kPrintedDeg = 0.005;
@@ -74,7 +74,7 @@ struct DhTableRow {
 };
 
 TEST(RobotChain, RowsFromTheAxisLinesMatchKinematicsTable) {
-  // KINEMATICS.md §2.3, mean D1 = 4.83 cm, D2 = 7.29 cm.
+  // docs/kinematics.md §2.3, mean D1 = 4.83 cm, D2 = 7.29 cm.
   const DhTableRow table[] = {
       {StjReading::literal, -134.54, -0.0364, 0.0167, 67.00, 21.03, 0.0621, 0.0369},
       {StjReading::elevation, -136.64, -0.0263, 0.0198, 72.85, 17.34, 0.0556, 0.0347},
@@ -112,10 +112,10 @@ TEST(RobotChain, ElevationReadingScalesWithTheSettingsAndTr) {
 }
 
 // Both forms compose a handful of rotations of O(1) entries and translations of O(0.5 m): a few
-// ulp of 0.5 m (KINEMATICS.md measured 7e-16). dh_from_lines takes x₁ from the difference of the
-// two feet of the UAJ-STJ common normal, whose rounding is ε·(0.1 m) against its length a₁, so
-// the agreement degrades as 0.1 m / a₁ where the axes nearly intersect (in the L reading they do
-// at D2 ≈ 1.016·D1, inside the D box).
+// ulp of 0.5 m (the derivation of docs/kinematics.md §2.3 measured 7e-16). dh_from_lines takes x₁
+// from the difference of the two feet of the UAJ-STJ common normal, whose rounding is ε·(0.1 m)
+// against its length a₁, so the agreement degrades as 0.1 m / a₁ where the axes nearly intersect
+// (in the L reading they do at D2 ≈ 1.016·D1, inside the D box).
 double dh_tolerance(const DhChain& chain) {
   constexpr double kTolerance = 4e-15;
   return kTolerance * (1.0 + 0.1 / chain.links[0].parameters.a);

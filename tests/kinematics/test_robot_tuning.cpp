@@ -124,7 +124,7 @@ TEST(RobotTuning, SoleFrameFromLandmarks) {
 }
 
 TEST(RobotTuning, AnkleModelInputGivesItsUajHeightAndTilt) {
-  // KINEMATICS.md §1.2-1.3: the Dul & Johnson UAJ is 57.6 mm above P_f, tilted 7.3° from the
+  // docs/kinematics.md §1.2-1.3: the Dul & Johnson UAJ is 57.6 mm above P_f, tilted 7.3° from the
   // horizontal and turned 37.6° from the knee axis (printed to 0.1 mm / 0.1°).
   const PatientAxes p = patient_axes_from_ankle_model(AnkleModel{});
   const RobotTuning t = tune_robot(seed_robot_geometry(), p);

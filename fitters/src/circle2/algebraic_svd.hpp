@@ -1,4 +1,4 @@
-// The SVD route for constrained algebraic circle fits (internal; METHODS.md §1, Chernov's
+// The SVD route for constrained algebraic circle fits (internal; docs/methods.md §1.3, Chernov's
 // PrattSVD/HyperSVD): minimise 𝐀ᵀM𝐀 subject to 𝐀ᵀN𝐀 = 1 without forming M = ZᵀZ/n, whose
 // condition number is the square of Z's.
 //

@@ -1,5 +1,5 @@
-// The geometric objective F(a, b, R) = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖ (internal; METHODS.md
-// §1), shared by the geometric fitters (lm, trust-region, landau) and their stopping rule.
+// The geometric objective F(a, b, R) = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖ (internal; docs/methods.md
+// §1.4), shared by the geometric fitters (lm, trust-region, landau) and their stopping rule.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,7 +24,7 @@ struct GeometricPass {
 GeometricPass geometric_pass(Points2 points, const Normalization2& normalization,
                              const Eigen::Vector3d& abR);
 
-// The gradient stopping rule shared by every geometric fitter (METHODS.md §2.3, §6: step-size
+// The gradient stopping rule shared by every geometric fitter (docs/methods.md §1.4, §6: step-size
 // rules stop early on slowly converging arcs). Converged when max_j |∂(F/2n)/∂θ_j| ≤
 // tolerance · max(1, R) in normalized coordinates (rms spread 1). The gradient has units of
 // length, and its rounding floor is ~ε·max(r_i) ≈ ε·R for large circles; hence the max(1, R).

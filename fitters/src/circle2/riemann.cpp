@@ -50,7 +50,8 @@ Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options) {
       fit.summary = fit_failure(FitStatus::numerical_failure, "eigensolver failed");
       return fit;
     }
-    // Sorted ascending: column 0 is the plane normal (METHODS.md §2.5: never an unsorted solver).
+    // Sorted ascending: column 0 is the plane normal (never an unsorted solver: docs/methods.md
+    // §2.5).
     const Eigen::Vector3d normal = eig.eigenvectors().col(0);
     const double c = -normal.dot(mean);
     const Eigen::Vector4d coeffs(normal[2] + c, normal[0], normal[1], c);

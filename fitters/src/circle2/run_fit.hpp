@@ -73,7 +73,7 @@ Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& ker
   return out;
 }
 
-// The algebraic circle A·z + B·u + C·v + D = 0 (METHODS.md §1) as a circle; NaN radius when
+// The algebraic circle A·z + B·u + C·v + D = 0 (docs/methods.md §1.2) as a circle; NaN radius when
 // A = 0 or R² < 0 (rejected by plausible_normalized_circle).
 inline Circle2 circle_from_algebraic(const Eigen::Vector4d& coeffs) {
   const double A = coeffs[0], B = coeffs[1], C = coeffs[2], D = coeffs[3];

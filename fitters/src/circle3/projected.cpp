@@ -26,7 +26,7 @@ Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
         Eigen::Vector3d a = in_plane.col(in_plane.cols() - 1);
         const double extent = 2.0 * in.normalization.scale;
         // stableNorm/stableNormalize: coordinates ~1e±300 would overflow or underflow a plain
-        // sum of squares and leave a = 0 (issue 9 corpus, magnitude_1e±300).
+        // sum of squares and leave a = 0 (adversarial corpus, magnitude_1e±300).
         if (!(a.stableNorm() > kShortChord * extent)) {
           Eigen::Index far = 0;
           in_plane.colwise().stableNorm().maxCoeff(&far);

@@ -1,4 +1,4 @@
-// The adversarial corpus (issue 9): inputs chosen to break fitters — empty and tiny inputs, NaN
+// The adversarial corpus: inputs chosen to break fitters — empty and tiny inputs, NaN
 // and Inf, coincident, duplicated and collinear points, extreme radii, offsets and magnitudes,
 // tiny arcs, a point at the centre, 10⁶ points, Chernov's W example — each with the outcome every
 // method must deliver. Defined once here; the `adversarial` experiment tabulates it and
@@ -78,7 +78,7 @@ struct AdversarialCase3 {
 };
 
 struct CorpusOptions {
-  // Points of the large case (a noisy full circle). 10⁶ per issue 9; lower it for slow builds
+  // Points of the large case (a noisy full circle). 10⁶ by default; lower it for slow builds
   // (sanitizers) or quick runs.
   int large_points = 1'000'000;
   // When not empty, only the case of this name (e.g. "large_n", to run it alone at full size).

@@ -1,5 +1,5 @@
 // The KCR lower bound (Kanatani; Chernov & Lesort 2004) for circle and circle-in-space fitting,
-// and the unit-free error q = eᵀ·KCR⁻¹·e (METHODS.md §4).
+// and the unit-free error q = eᵀ·KCR⁻¹·e (docs/methods.md §4).
 //
 // Functional model: true points on the circle, i.i.d. isotropic N(0, σ²) noise on every
 // coordinate, the points' angles unknown nuisance parameters. The bound is computed from the
@@ -15,12 +15,12 @@
 
 namespace arcid::exp {
 
-// Cov(a, b, R) ⪰ σ²(WᵀW)⁻¹, rows w_i = (cos φ_i, sin φ_i, 1) (METHODS.md §4.1).
+// Cov(a, b, R) ⪰ σ²(WᵀW)⁻¹, rows w_i = (cos φ_i, sin φ_i, 1) (docs/methods.md §4.1).
 Eigen::Matrix3d kcr_circle2(const Circle2& truth, const Eigen::Matrix2Xd& true_points,
                             double sigma);
 
 // Closed form for n points uniformly covering an arc of half-angle α centred on φ = 0, in the
-// continuous approximation (METHODS.md §4.2).
+// continuous approximation (docs/methods.md §4.2).
 Eigen::Matrix3d kcr_circle2_uniform_arc(double half_angle, int n, double sigma);
 
 // A circle in space is (centre c ∈ R³, unit normal n, radius R): 6 parameters. Errors are

@@ -1,5 +1,5 @@
-// Experiment outputs (DESIGN.md): tidy CSV and a JSON manifest per run, each written to a
-// temporary name and renamed, so a killed run never leaves a half-written file that looks
+// Experiment outputs (docs/experiments.md §1.2): tidy CSV and a JSON manifest per run, each written
+// to a temporary name and renamed, so a killed run never leaves a half-written file that looks
 // complete. Numbers are printed in the shortest form that reads back to the same double, so
 // equal results give byte-identical files.
 #pragma once

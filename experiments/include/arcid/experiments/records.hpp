@@ -36,8 +36,8 @@ struct TrialRecord {
   std::int64_t trial = 0;
   FitStatus status = FitStatus::not_run;
   int iterations = 0;
-  // A failure (METHODS.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed trials
-  // count in failure_rate and are excluded from every error statistic.
+  // A failure (docs/methods.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed
+  // trials count in failure_rate and are excluded from every error statistic.
   bool failed = true;
   double center_error = kNaNd;
   double radius_error = kNaNd;

@@ -23,7 +23,7 @@ SampleStats describe(std::span<const double> values);
 // Linear-interpolation quantile (Hyndman & Fan type 7) of sorted data, p ∈ [0, 1].
 double quantile_sorted(std::span<const double> sorted, double p);
 
-// Medians of χ²_k used to normalise q = eᵀ·KCR⁻¹·e (METHODS.md §4.4): median χ²₃ = 2.366.
+// Medians of χ²_k used to normalise q = eᵀ·KCR⁻¹·e (docs/methods.md §4.4): median χ²₃ = 2.366.
 double chi_squared_median(int dof);
 
 }  // namespace arcid::exp

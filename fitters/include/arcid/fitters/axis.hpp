@@ -1,5 +1,5 @@
 // Rotation axes from fitted circles, and the two-axis (2R) identification of the ankle protocol
-// (dissertation §4.2–4.3; KINEMATICS.md §4). Lengths are in the unit of the input points (the
+// (dissertation §4.2–4.3; docs/kinematics.md §4). Lengths are in the unit of the input points (the
 // digitizer's, typically mm); angles in radians; every frame is the input (digitizer) frame.
 #pragma once
 
@@ -45,7 +45,7 @@ struct TwoAxisOptions {
   const Circle3Method* circle = nullptr;  // nullptr: "geometric3d" (the ML reference)
   // Index into the inversion/eversion points of the neutral pose (both joints at zero). −1: the
   // ie point closest (orthogonal distance) to the fitted UAJ circle, i.e. where the two arcs meet,
-  // since both arcs pass through the neutral pose in the ankle protocol (KINEMATICS.md §4.1).
+  // since both arcs pass through the neutral pose in the ankle protocol (docs/kinematics.md §4.1).
   int neutral_index = -1;
   // Central-difference step for propagating the covariance: 1e-6 of the radius for lengths and
   // 1e-6 rad for tilts balance truncation (~1e-12) against rounding (~1e-10) relative error.

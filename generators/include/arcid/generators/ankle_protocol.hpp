@@ -1,16 +1,16 @@
-// The ankle identification protocol (dissertation section 4; KINEMATICS.md 4.1): the marker P8
-// is digitised while the foot turns about one axis at a time.
+// The ankle identification protocol (dissertation section 4; docs/kinematics.md §4.1): the marker
+// P8 is digitised while the foot turns about one axis at a time.
 //  - DP arc: θdp over dp_range with the STJ held at θie = dp_arc_ie_deg (neutral): a circle
 //    about the UAJ;
 //  - IE arc: θie over ie_range with the UAJ held at θdp = ie_arc_dp_deg (neutral): a circle
 //    about the STJ at that θdp.
 // Simulated protocol [SEED]: 66 DP points over −40..30° (linspace(−40, 30, 66), an [ASSUMP], see
-// KINEMATICS.md 4.1) and 41 IE points over −20..20° (1° steps). Experimental protocol [SEED]:
+// docs/kinematics.md §4.1) and 41 IE points over −20..20° (1° steps). Experimental protocol [SEED]:
 // 13 DP and 12 IE positions (MicroScribe, right foot of one subject), here evenly spaced over the
 // same ranges [ASSUMP].
 // Points are in the shank frame, millimetres; ranges and held angles in degrees (the seed's unit);
 // Arc3Trial::true_angles in radians from standing. Noise: σ = 0.04 mm is the seed's value read
-// in model units (the default); 0.4 mm is the digitizer-realistic case (KINEMATICS.md 4.2).
+// in model units (the default); 0.4 mm is the digitizer-realistic case (docs/kinematics.md §4.2).
 #pragma once
 
 #include "arcid/core/lines.hpp"

@@ -1,6 +1,7 @@
 // Seeded arc scenarios with their ground truth: points on a circle in the plane, and a point
 // rotated about an axis in space. Angles in radians; lengths in the unit of the spec. The data
-// maker never sees a fitter (DESIGN.md): experiments, benchmarks and tests put them together.
+// maker never sees a fitter (docs/conventions.md §7): experiments, benchmarks and tests join
+// them.
 #pragma once
 
 #include <Eigen/Core>

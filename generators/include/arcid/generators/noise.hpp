@@ -4,7 +4,7 @@
 //
 // Default σ for the ankle protocol: 0.04 in model units (mm), the literal reading of the seed;
 // 0.4 mm (= 0.04 cm) is the digitizer-realistic case (MicroScribe-class accuracy), see
-// KINEMATICS.md 4.2 and ankle_protocol.hpp.
+// docs/kinematics.md §4.2 and ankle_protocol.hpp.
 #pragma once
 
 #include <Eigen/Core>

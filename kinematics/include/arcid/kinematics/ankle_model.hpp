@@ -8,9 +8,9 @@
 //  - lengths in millimetres; the angles of this header's API are in DEGREES where the seed uses
 //    degrees (AnkleAngles, ranges, angles between axes); D-H rows, joint vectors and everything
 //    from transform.hpp / dh_chain.hpp are in radians;
-//  - shank frame = the seed's knee frame O_1 ("F" in KINEMATICS.md): origin between the femoral
-//    epicondyles P1, P2 on the knee axis, x along the shank toward the foot (down), z along the
-//    knee axis (medial for the right foot), y = z × x (posterior);
+//  - shank frame = the dissertation's knee frame O_1 (docs/kinematics.md §1.2): origin between
+//    the femoral epicondyles P1, P2 on the knee axis, x along the shank toward the foot (down), z
+//    along the knee axis (medial for the right foot), y = z × x (posterior);
 //  - foot frame: origin at P_f (the sole point under the ankle, on the positive x axis of the
 //    shank frame at standing), axes parallel to the shank frame at standing; foot coordinates of
 //    a landmark are its standing position minus P_f;
@@ -55,15 +55,16 @@ struct AnkleParameters {
   // P6 but gives no number. L moves the knee row and d of the UAJ row only.
   double shank_length = 450.0;
   // [ASSUMP] P8 (the identification marker) in foot coordinates: a forefoot point 140 mm ahead
-  // of P_f along the foot's long axis (anterior = −y at standing) at sole level (KINEMATICS.md
-  // 4.1; the seed does not define P8).
+  // of P_f along the foot's long axis (anterior = −y at standing) at sole level
+  // (docs/kinematics.md §4.1; the dissertation does not define P8).
   Eigen::Vector3d marker_from_pf{0.0, -140.0, 0.0};
   AngleRangeDeg dp_range{-40.0, 30.0};  // [SEED] common range of θdp
   AngleRangeDeg ie_range{-20.0, 20.0};  // [SEED] common range of θie
   FootSide side = FootSide::right;
 
-  // The Dul & Johnson-derived instance of KINEMATICS.md 1.2-1.3: axis directions recovered from
-  // the seed's Table 2 (ZYX fit, rms 0.003°) and axis positions fitted to Table 1 (rms 0.75 mm).
+  // The Dul & Johnson-derived instance of docs/kinematics.md §1.2-1.3: axis directions recovered
+  // from the dissertation's Table 2 (ZYX fit, rms 0.003°) and axis positions fitted to Table 1
+  // (rms 0.75 mm).
   static AnkleParameters dul_johnson();
 };
 

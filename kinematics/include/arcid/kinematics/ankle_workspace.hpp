@@ -4,9 +4,9 @@
 //
 // Units and frames: positions in millimetres in the seed's table axes, relative to P_f at
 // standing: X = −y (anterior), Y = +z (medial for the right foot), Z = −x (up), with x, y, z the
-// shank (knee) frame of ankle_model.hpp (the mapping of KINEMATICS.md 1.3). Orientations in
+// shank (knee) frame of ankle_model.hpp (the mapping of docs/kinematics.md §1.3). Orientations in
 // degrees, R = Rz(yaw)·Ry(pitch)·Rx(roll) of the foot frame in the shank frame (knee-frame
-// labels, KINEMATICS.md 1.2).
+// labels, docs/kinematics.md §1.2).
 //
 // Extremes are found by dense sampling of the box of inputs (and parameters), then a bounded
 // compass search from the best sample of each extreme (local refinement).
@@ -67,7 +67,7 @@ AnkleParameters perturb_axes(const AnkleParameters& nominal,
                              const std::array<double, 4>& offsets_deg);
 
 struct WorkspaceOptions {
-  // Sampling steps: 1° on the inputs (the grid of KINEMATICS.md 1.2), 5 levels per uncertain
+  // Sampling steps: 1° on the inputs (the grid of docs/kinematics.md §1.2), 5 levels per uncertain
   // angle; refinement then converges to `refine_tolerance_deg` on every variable.
   double input_step_deg = 1.0;
   double uncertain_input_step_deg = 5.0;  // coarser input grid inside the 6-D Table 3 search

@@ -1,8 +1,9 @@
-// Design check of the 2-DOF ankle robot over its workspace (dissertation §3.3; KINEMATICS.md
-// §3.3-3.4): leg-length range, actuator force for the ankle torque requirement and actuator
-// speed for the angular-velocity requirement, in the seed's mode and in the constrained mode.
+// Design check of the 2-DOF ankle robot over its workspace (dissertation §3.3;
+// docs/kinematics.md §3.3-3.4): leg-length range, actuator force for the ankle torque requirement
+// and actuator speed for the angular-velocity requirement, in the seed's mode and in the
+// constrained mode.
 //
-// Grid [ASSUMP, KINEMATICS.md §3.4]: θ_dp × θ_ie at `step_deg` over the workspace, × every
+// Grid [ASSUMP, docs/kinematics.md §3.4]: θ_dp × θ_ie at `step_deg` over the workspace, × every
 // (D1, D2) of the given lists (default {min, mean, max} of the geometry's ranges).
 //
 // Seed mode (what reproduces the seed's 2.1 m/s and 675 N): a_ω = max over the grid of
@@ -38,7 +39,7 @@ struct SeedDesignValues {
 
 struct DesignCheckOptions {
   RobotWorkspace workspace{};
-  // 2° already agrees with 1° to 1e-4 (KINEMATICS.md §3.4); 1° is the default.
+  // 2° already agrees with 1° to 1e-4 (docs/kinematics.md §3.4); 1° is the default.
   double step_deg = 1.0;
   std::vector<double> d1_values;  // m; empty: {d1_range.lo, d1_mean, d1_range.hi}
   std::vector<double> d2_values;  // m; empty: {d2_range.lo, d2_mean, d2_range.hi}

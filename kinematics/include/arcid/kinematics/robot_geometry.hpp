@@ -1,5 +1,5 @@
 // Geometry of the hybrid serial-parallel 2-DOF ankle rehabilitation robot (dissertation §3,
-// Fig. 4; KINEMATICS.md §2.1-2.2).
+// Fig. 4; docs/kinematics.md §2.1-2.2).
 //
 // Frames and units. Lengths in metres, angles in radians unless a name says `_deg`.
 //   Base frame O_b [A: at the centre of the 0.60 × 0.40 m base plate]: x_b forward (toes),
@@ -7,10 +7,11 @@
 //   neutral (standing) pose [S], origin on the platform plane directly under the ankle.
 // Joints. Two prismatic legs, U-joints at B_i on the base, S-joints at A_i on the platform [S].
 // The passive serial chain: R1 along the upper ankle joint (UAJ), C1 along the subtalar joint
-// (STJ) whose slide is locked at the patient setting (so the mechanism has 2 DOF, §2.2).
-// Signs (seed §2.1): +θ_dp = dorsiflexion (toes up), +θ_ie = eversion.
+// (STJ) whose slide is locked at the patient setting (so the mechanism has 2 DOF,
+// docs/kinematics.md §2.2). Signs (seed §2.1): +θ_dp = dorsiflexion (toes up), +θ_ie = eversion.
 //
-// Tags: [S] the seed's number, [A] an assumption of KINEMATICS.md §2.1, each a named field here.
+// Tags: [S] the dissertation's number, [A] an assumption (docs/kinematics.md §5), each a named
+// field here.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,8 +24,8 @@
 namespace arcid {
 
 // The three readings of the seed's "angle of 23° with the x_p z_p plane and 41° with the
-// x_p y_p plane" for the STJ direction u_s (KINEMATICS.md §2.1). None of the seed's robot numbers
-// can tell them apart.
+// x_p y_p plane" for the STJ direction u_s (docs/kinematics.md §2.1). None of the seed's robot
+// numbers can tell them apart.
 enum class StjReading {
   literal,      // L: true line-plane angles: u_y = sin 23°, u_z = sin 41°
   elevation,    // S: 41° true elevation, 23° azimuth of the horizontal projection (Turmell-Meter)
@@ -68,7 +69,7 @@ struct RobotGeometry {
   double d2 = 0.0729;
 
   // --- named readings and assumptions ---
-  StjReading stj_reading = StjReading::literal;  // default L (KINEMATICS.md §2.1)
+  StjReading stj_reading = StjReading::literal;  // default L (docs/kinematics.md §2.1)
   // [A] A_i lie on the platform plane z_p = 0; a nonzero value lifts both S-joint centres.
   double platform_point_height = 0.0;
   // [A] z0 = −y_b, so that +θ_dp lifts the toes (dorsiflexion); false gives z0 = +y_b.
@@ -100,12 +101,12 @@ Eigen::Vector3d platform_point(const RobotGeometry& g, int leg);  // A_i in the 
 // Grübler-Kutzbach mobility N = 6(n − j − 1) + Σ f_i of a spatial mechanism.
 int grubler_mobility(int bodies, int joints, int joint_freedoms);
 
-// The mobility count of the robot (KINEMATICS.md §2.2). With C1's slide locked after adjustment
-// (C1 counts 1 DOF): n = 7 bodies (base with strut, platform, talus link between R1 and C1, and
-// two cylinder + two rod bodies of the legs), j = 8 joints (R1, C1, 2 U, 2 P, 2 S),
-// Σf = 1 + 1 + 2·2 + 2·1 + 2·3 = 14, so N = 2. The seed writes n = 8, j = 9 (one more body and a
-// 0-DOF joint, e.g. the strut welded to the base): n − j is unchanged, N = 2. With the slide
-// free (C1 = 2 DOF) the mobility would be 3 with only 2 actuators.
+// The mobility count of the robot (docs/kinematics.md §2.2). With C1's slide locked after
+// adjustment (C1 counts 1 DOF): n = 7 bodies (base with strut, platform, talus link between R1 and
+// C1, and two cylinder + two rod bodies of the legs), j = 8 joints (R1, C1, 2 U, 2 P, 2 S), Σf = 1
+// + 1 + 2·2 + 2·1 + 2·3 = 14, so N = 2. The seed writes n = 8, j = 9 (one more body and a 0-DOF
+// joint, e.g. the strut welded to the base): n − j is unchanged, N = 2. With the slide free (C1 = 2
+// DOF) the mobility would be 3 with only 2 actuators.
 struct RobotMobility {
   int bodies = 7;
   int joints = 8;

@@ -1,5 +1,5 @@
 // Velocity and force transmission of the 2-DOF ankle robot (dissertation §3.1 eq. 3, §3.2
-// eqs. 4-6; Merlet 2006; Kim & Choi 1999; KINEMATICS.md §2.5, §3).
+// eqs. 4-6; Merlet 2006; Kim & Choi 1999; docs/kinematics.md §2.5, §3).
 //
 // Twists t = [v_Op; ω] of the platform (velocity of the point O_p and angular velocity, base
 // frame, m/s and rad/s); wrenches F = [f; m] at O_p (N, N·m).
@@ -49,7 +49,7 @@ struct KinetostaticMatrix {
 };
 KinetostaticMatrix kinetostatic_matrix(const InverseJacobian& inverse_jacobian);
 
-// Seed mode (eqs. 5-6 as the seed applies them; KINEMATICS.md §3.3). M has rank 2, so every
+// Seed mode (eqs. 5-6 as the seed applies them; docs/kinematics.md §3.3). M has rank 2, so every
 // λmin of A and C is 0 and only the largest eigenvalues give finite bounds:
 //   ‖L̇‖ ≤ √λmax(A)·‖v‖ (pure translation), ‖L̇‖ ≤ √λmax(C)·‖ω‖ (pure rotation),
 //   ‖τ‖ ≥ ‖m‖/√λmax(C) (a moment m with the force left free), likewise ‖τ‖ ≥ ‖f‖/√λmax(A).
@@ -59,7 +59,7 @@ struct SeedModeBounds {
 };
 SeedModeBounds seed_mode_bounds(const KinetostaticMatrix& m);
 
-// Constrained mode: J_q at one pose (KINEMATICS.md §2.5, §3.3).
+// Constrained mode: J_q at one pose (docs/kinematics.md §2.5, §3.3).
 struct ConstrainedBounds {
   double determinant = kNaN;  // det J_q, m²; its sign change marks a singular curve
   double sigma_max = kNaN;    // singular values of J_q, m

@@ -1,4 +1,4 @@
-// Position kinematics of the 2-DOF ankle robot (dissertation §3.1, eq. 2; KINEMATICS.md §2.1,
+// Position kinematics of the 2-DOF ankle robot (dissertation §3.1, eq. 2; docs/kinematics.md §2.1,
 // §2.3). Frames, units and signs as in robot_geometry.hpp: metres, radians, base frame O_b;
 // joint angles q = (θ_dp, θ_ie) measured from the neutral (standing) pose.
 //

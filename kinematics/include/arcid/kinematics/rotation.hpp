@@ -1,6 +1,7 @@
 // Roll, pitch and yaw of a rotation matrix in the convention the seed's Table 2 uses
-// (KINEMATICS.md 1.2): R = Rz(yaw)·Ry(pitch)·Rx(roll), i.e. intrinsic z-y'-x'' (= extrinsic x-y-z,
-// Corke's tr2rpy/rpy2r). Angles in radians. Ranges: roll, yaw ∈ (−π, π], pitch ∈ [−π/2, π/2].
+// (docs/kinematics.md §1.2): R = Rz(yaw)·Ry(pitch)·Rx(roll), i.e. intrinsic z-y'-x'' (= extrinsic
+// x-y-z, Corke's tr2rpy/rpy2r). Angles in radians. Ranges: roll, yaw ∈ (−π, π],
+// pitch ∈ [−π/2, π/2].
 #pragma once
 
 #include <Eigen/Core>

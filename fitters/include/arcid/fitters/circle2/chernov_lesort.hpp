@@ -27,7 +27,7 @@ struct ChernovLesortOptions {
 // and the exact signed distance
 //   d_i = 2P_i / (1 + √(1 + 4A·P_i)),  P_i = A·z_i + B·x_i + C·y_i + D
 // (N. Chernov, C. Lesort, "Least squares fitting of circles", J. Math. Imaging Vision 23 (2005)
-// 239–252, §3 (arXiv cs/0301001); METHODS.md §2.6). |d_i| is the distance to the circle with
+// 239–252, §3 (arXiv cs/0301001); docs/methods.md §2.11). |d_i| is the distance to the circle with
 // centre −(B, C)/2A and radius 1/(2|A|); at A = 0 it is the distance to the line Bx + Cy + D = 0,
 // so lines are interior points of the parameter space and a step can cross from a circle on one
 // side of a flat sample to the other (Chernov's W example) instead of running away to infinity.

@@ -44,7 +44,7 @@ struct KarimakiFit {
 // Instrum. Methods A 305 (1991) 187–191. With O-relative coordinates (x, y), r² = x² + y², the
 // residual ε ≈ ½ρr² − (1 + ρd)(x sin φ − y cos φ) + ½ρd² + d is (1 + ρd) times
 // κr² − x sin φ + y cos φ + δ, κ = ρ/(2(1 + ρd)), δ = d(1 + ½ρd)/(1 + ρd); dropping the factor
-// gives a linear LS solved in closed form (METHODS.md §2.2):
+// gives a linear LS solved in closed form (docs/methods.md §2.2):
 //   tan 2φ = 2(C_xy·C_rr − C_xr·C_yr)/(C_rr(C_xx − C_yy) − C_xr² + C_yr²),
 //   κ = (sin φ·C_xr − cos φ·C_yr)/C_rr, δ = −κ⟨r²⟩ + sin φ⟨x⟩ − cos φ⟨y⟩,
 //   ρ = 2κ/√(1 − 4δκ), d = 2δ/(1 + √(1 − 4δκ)).

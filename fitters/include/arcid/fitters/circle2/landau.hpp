@@ -7,7 +7,7 @@ struct LandauOptions {
   Circle2Start start = Circle2Start::hyper;
   // Passes over the points (fixed-point evaluations). The plain iteration converges linearly
   // with a rate → 1 as the arc shrinks: a 60° arc needs thousands to reach the gradient
-  // tolerance below (METHODS.md §2.3); the accelerated variant needs tens. Checked before each
+  // tolerance below (docs/methods.md §2.3); the accelerated variant needs tens. Checked before each
   // step, and an accelerated step takes up to 5 passes, so it may overshoot by up to 4.
   int max_iterations = 200000;
   // The same gradient rule as the other geometric fits (LmOptions::gradient_tolerance): stop when
@@ -23,7 +23,7 @@ struct LandauOptions {
 // Landau's fixed-point iteration: U. M. Landau, "Estimation of a circular arc center and its
 // radius", CVGIP 38 (1987) 317–326: with r_i = ‖p_i − c_k‖,
 //   R_k = ⟨r_i⟩,   c_{k+1} = T(c_k) = p̄ − R_k·⟨(p_i − c_k)/r_i⟩
-// (METHODS.md §2.3), the stationarity conditions of F = Σ(r_i − R)² solved for c with the
+// (docs/methods.md §2.3), the stationarity conditions of F = Σ(r_i − R)² solved for c with the
 // current unit vectors. T(c) = c − ∇_c(F/2n) at R = ⟨r⟩: a unit gradient step, so F decreases
 // monotonically (Späth 1996) and the gradient that decides convergence is the step itself, tested
 // against an absolute tolerance rather than a relative step. A point at the centre (r_i = 0) has

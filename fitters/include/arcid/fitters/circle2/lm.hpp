@@ -6,7 +6,7 @@ namespace arcid {
 struct LmOptions {
   Circle2Start start = Circle2Start::hyper;
   // Outer iterations (accepted or finally rejected steps); hitting it gives max_iterations with
-  // the last iterate. From an algebraic start 5–20 are typical (METHODS.md §2.6).
+  // the last iterate. From an algebraic start 5–20 are typical (docs/methods.md §2.6).
   int max_iterations = 100;
   // Converged when max_j |∂(F/2n)/∂θ_j| ≤ gradient_tolerance · max(1, R) in normalized
   // coordinates (centroid 0, rms spread 1), θ = (a, b, R). 1e-12 is ~4500 ulps above the
@@ -21,9 +21,9 @@ struct LmOptions {
 
 // Levenberg–Marquardt geometric fit in the full parameters (a, b, R): minimise
 // F = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖ (N. Chernov, C. Lesort, "Least squares fitting of
-// circles", J. Math. Imaging Vision 23 (2005) 239–252, §3; METHODS.md §2.6), with the moment form
-// of JᵀJ, so each iteration is one pass over the points. Steps with R ≤ 0 or no decrease of F are
-// rejected. Stops on the gradient (LmOptions::gradient_tolerance), never on the step size. A
+// circles", J. Math. Imaging Vision 23 (2005) 239–252, §3; docs/methods.md §2.6), with the moment
+// form of JᵀJ, so each iteration is one pass over the points. Steps with R ≤ 0 or no decrease of F
+// are rejected. Stops on the gradient (LmOptions::gradient_tolerance), never on the step size. A
 // circle that runs away beyond detail::kMaxNormalizedRadius (a nearly straight sample, or a start
 // on the wrong side of one) is degenerate_input, never ok. Needs 3 points.
 Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options = {});

@@ -1,4 +1,4 @@
-// Centred, scaled moments of a 2D point set (METHODS.md §1): the minimum work of every
+// Centred, scaled moments of a 2D point set (docs/methods.md §1.1): the minimum work of every
 // algebraic circle fit, and the reference kernel of the benchmarks.
 #pragma once
 

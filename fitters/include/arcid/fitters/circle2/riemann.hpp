@@ -6,7 +6,7 @@ namespace arcid {
 struct RiemannOptions {
   // false: Lillekjendlie's unweighted plane fit. true: Strandlie, Wroldsen, Frühwirth &
   // Lillekjendlie's weights w_i = (1 + z_i)², which make the plane residuals equal to the
-  // planar algebraic residuals (METHODS.md §2.5, "SWFL").
+  // planar algebraic residuals (docs/methods.md §2.5, "SWFL").
   bool weighted = false;
   // The data are centred and scaled so that the mean squared distance from the centroid, ⟨z⟩,
   // is this (dimensionless) value before the stereographic map; it sets where on the sphere the

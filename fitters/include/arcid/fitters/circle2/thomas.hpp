@@ -7,8 +7,8 @@ struct ThomasOptions {
   // false: power sums of the centred, scaled points (the default; numerically Kåsa's fit).
   // true: Thomas & Chan's raw power sums of the user's coordinates, exactly as published. Only
   // for showing their conditioning: the sums cancel catastrophically once the offset of the data
-  // from the origin is large against its spread (METHODS.md §2.9: at an offset of 1e5 with R = 1
-  // the centre is off by ~1e2).
+  // from the origin is large against its spread (docs/methods.md §2.9: at an offset of 1e5
+  // with R = 1 the centre is off by ~1e2).
   bool raw_power_sums = false;
 };
 
@@ -16,7 +16,7 @@ struct ThomasOptions {
 // center and its radius", CVGIP 45 (1989) 362–370: minimise Σ(‖p_i − c‖² − R²)²
 // (Kåsa's objective); ∂/∂R² = 0 gives R² = ⟨‖p_i − c‖²⟩, and the remaining 2×2 linear system
 // a₁a + b₁b = c₁, a₂a + b₂b = c₂ in the power sums Σx, Σy, Σx², Σxy, Σy², Σx³, Σx²y, Σxy², Σy³
-// is solved by Cramer's rule (METHODS.md §2.9). Identical to Kåsa in exact arithmetic.
+// is solved by Cramer's rule (docs/methods.md §2.9). Identical to Kåsa in exact arithmetic.
 // Needs 3 points.
 Circle2Fit fit_circle_thomas(Points2 points, const ThomasOptions& options = {});
 

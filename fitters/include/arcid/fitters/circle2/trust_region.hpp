@@ -19,7 +19,7 @@ struct TrustRegionOptions {
 
 // Trust-region geometric fit with Ceres Solver: minimise F = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖,
 // over (a, b, R) with R ≥ 0 (J. J. Moré, "The Levenberg–Marquardt algorithm: implementation and
-// theory", Lecture Notes in Math. 630 (1978) 105–116; METHODS.md §2.7). The residual is the
+// theory", Lecture Notes in Math. 630 (1978) 105–116; docs/methods.md §2.7). The residual is the
 // geometric r_i − R with its analytic Jacobian (−(p_i − c)/r_i, −1), NOT the Kåsa residual
 // R² − ‖p_i − c‖² of Ceres' examples/circle_fit.cc, which would reproduce Kåsa's fit. Ceres'
 // termination maps to FitStatus: CONVERGENCE → ok, NO_CONVERGENCE → max_iterations, FAILURE →
