@@ -11,16 +11,9 @@
 // Extremes are found by dense sampling of the box of inputs (and parameters), then a bounded
 // compass search from the best sample of each extreme (local refinement).
 //
-// Table 3 cannot be reproduced. The seed says its twist angles lie "in well specified intervals"
-// from Isman & Inman but gives neither the intervals nor which parameters vary. The default
-// uncertainty set here perturbs the two axis directions by ±1 SD of Isman & Inman's angles
-// (UAJ: tilt ±4°, transverse angle ±7°; STJ: elevation ±9°, transverse deviation ±11°) about the
-// Dul & Johnson-derived axes, keeping a point of each axis fixed; the result is reported beside
-// the seed's numbers, not fitted to them. Two facts show that no such set can give the seed's
-// table: (1) with the axis points fixed, |ΔP_f| ≤ 2·r_UAJ·sin(40°/2) + 2·r_STJ·sin(20°/2) =
-// 42.8 mm (r = distance from P_f to the axis point: 58.8 and 7.3 mm), while the seed has
-// X min = −67.6 mm; (2) the seed's Y range [−4.55, 53.4] does not contain its own Table 1 range
-// [−19.6, 22.0], so its "extended" set cannot contain the nominal model.
+// Table 3 (extended ranges): the axis directions vary by ±k SD of Isman & Inman's angles
+// (AnkleUncertainty) about the nominal axes, a point of each axis held fixed. The dissertation
+// does not give its intervals, and its table cannot be reproduced: docs/kinematics.md §1.6.
 #pragma once
 
 #include <array>

@@ -23,14 +23,14 @@
 
 namespace arcid {
 
-// Requirements of the seed (§2.2): the ankle torque the platform must handle and the platform's
-// angular velocity bound.
+// Requirements of the dissertation (§2.2): the ankle torque the platform must handle and the
+// platform's angular velocity bound.
 struct DesignRequirements {
   double ankle_torque = 200.0;     // N·m
   double angular_velocity = 10.0;  // rad/s
 };
 
-// The seed's reported results (§3.3).
+// The dissertation's reported results (§3.3).
 struct SeedDesignValues {
   Interval leg_length{0.31, 0.56};    // m
   double min_actuator_force = 675.0;  // N

@@ -8,7 +8,8 @@
 // Joints. Two prismatic legs, U-joints at B_i on the base, S-joints at A_i on the platform [S].
 // The passive serial chain: R1 along the upper ankle joint (UAJ), C1 along the subtalar joint
 // (STJ) whose slide is locked at the patient setting (so the mechanism has 2 DOF,
-// docs/kinematics.md §2.2). Signs (seed §2.1): +θ_dp = dorsiflexion (toes up), +θ_ie = eversion.
+// docs/kinematics.md §2.2). Signs (dissertation §2.1): +θ_dp = dorsiflexion (toes up), +θ_ie =
+// eversion.
 //
 // Tags: [S] the dissertation's number, [A] an assumption (docs/kinematics.md §5), each a named
 // field here.
@@ -49,7 +50,7 @@ struct Interval {
 };
 
 struct RobotGeometry {
-  // --- [S] the seed's numbers (§3.3) ---
+  // --- [S] the dissertation's numbers (§3.3) ---
   std::array<Eigen::Vector3d, 2> base_points{Eigen::Vector3d(0.10, -0.15, 0.0),
                                              Eigen::Vector3d(0.10, 0.15, 0.0)};  // B_i, base frame
   // A_i in the platform frame; their z is `platform_point_height` [A], not stored here.
@@ -101,12 +102,10 @@ Eigen::Vector3d platform_point(const RobotGeometry& g, int leg);  // A_i in the 
 // Grübler-Kutzbach mobility N = 6(n − j − 1) + Σ f_i of a spatial mechanism.
 int grubler_mobility(int bodies, int joints, int joint_freedoms);
 
-// The mobility count of the robot (docs/kinematics.md §2.2). With C1's slide locked after
-// adjustment (C1 counts 1 DOF): n = 7 bodies (base with strut, platform, talus link between R1 and
-// C1, and two cylinder + two rod bodies of the legs), j = 8 joints (R1, C1, 2 U, 2 P, 2 S), Σf = 1
-// + 1 + 2·2 + 2·1 + 2·3 = 14, so N = 2. The seed writes n = 8, j = 9 (one more body and a 0-DOF
-// joint, e.g. the strut welded to the base): n − j is unchanged, N = 2. With the slide free (C1 = 2
-// DOF) the mobility would be 3 with only 2 actuators.
+// The mobility count of the robot with C1's slide locked after adjustment (C1 counts 1 DOF):
+// n = 7 bodies (base with strut, platform, the link between R1 and C1, two cylinders and two rods
+// of the legs), j = 8 joints (R1, C1, 2 U, 2 P, 2 S), Σf = 14, so N = 2. Why the slide must be
+// locked, and the dissertation's n = 8, j = 9: docs/kinematics.md §2.2.
 struct RobotMobility {
   int bodies = 7;
   int joints = 8;

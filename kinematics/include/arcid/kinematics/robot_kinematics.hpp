@@ -4,7 +4,7 @@
 //
 // Two equal forms of the platform pose base_T_platform(q):
 //   lines: T = Rot(UAJ, θ_dp) · Rot(STJ₀, θ_ie) · Trans(O_p)     (rotations about the axis lines)
-//   D-H:   T = T_b · T₀¹(θ₁° + θ_dp) · T₁²(θ₂° + θ_ie) · T_r     (seed §3.1, standard D-H rows)
+//   D-H:   T = T_b · T₀¹(θ₁° + θ_dp) · T₁²(θ₂° + θ_ie) · T_r     (dissertation §3.1, D-H rows)
 // Inverse kinematics (eq. 2): L_i = ‖T·A_i − B_i‖. The forward problem (L → q) is solved by
 // Newton's method on the two equations.
 #pragma once
@@ -20,7 +20,7 @@
 
 namespace arcid {
 
-// The angle ranges of the exercise workspace (seed §2.1), degrees.
+// The angle ranges of the exercise workspace (dissertation §2.1), degrees.
 struct RobotWorkspace {
   Interval theta_dp_deg{-40.0, 30.0};
   Interval theta_ie_deg{-20.0, 20.0};

@@ -12,7 +12,8 @@
 // along x_p so that the patient's UAJ passes over O_p (platform = sole frame turned by
 // `foot_rotation` and translated by `foot_offset`).
 //
-// Settings by the seed's landmark definitions (§3.3), with the axes in place of the landmarks:
+// Settings by the dissertation's landmark definitions (§3.3), with the axes in place of the
+// landmarks:
 //   D2 = height above the sole of the UAJ where it crosses the foot's midsagittal plane y = 0
 //        (the seed: mean height of the malleoli P3, P4);
 //   D1 = horizontal distance, posterior positive, from the point where the STJ meets the heel

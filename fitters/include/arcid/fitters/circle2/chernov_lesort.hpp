@@ -34,10 +34,9 @@ struct ChernovLesortOptions {
 // Levenberg–Marquardt on (A, D, ϑ) in normalized coordinates, from the chosen algebraic start;
 // steps with 1 + 4AD ≤ 0 or no decrease of F are rejected. When the descent ends at a stationary
 // point no better than the total-least-squares line (a poor local minimum, or a saddle that
-// symmetric data hold the iterates on: the W example from the Kåsa start, whose small circle
-// descends to the symmetric saddle centre (0, 1.02), R = 5.12, F = 82), it is restarted once from
-// that line (A = 0), from which it bends to the better side. A result at or beyond a line
-// (|A| → 0, or F not below the line's) is degenerate_input, never ok. Needs 3 points.
+// symmetric data hold the iterates on: docs/methods.md §2.12), it is restarted once from that line
+// (A = 0). A result at or beyond a line (|A| → 0, or F not below the line's) is degenerate_input,
+// never ok. Needs 3 points.
 Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options = {});
 
 }  // namespace arcid

@@ -20,7 +20,7 @@ struct Geometric3dOptions {
 // point and analytic derivatives; n lives on ceres::SphereManifold<3> (2 tangent degrees of
 // freedom), so the over-parameterisation of a unit vector adds no gauge. Started from
 // projected:hyper (or `start`) on the chosen plane. A result no better than the best straight
-// line in space (a runaway from a start on the wrong side of a flat sample, Chernov's W example)
+// line in space (a runaway from a start on the wrong side of a flat sample: docs/methods.md §2.12)
 // is retried once from projected:chernov-lesort; if that is no better either, degenerate_input.
 // Needs 3 points.
 Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& options = {});
