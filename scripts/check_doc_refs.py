@@ -76,8 +76,9 @@ def tracked_files(root):
 
 
 def github_slug(text):
-    text = re.sub(r"`|\*|_(?=\w)|(?<=\w)_", "", text.strip().lower())
-    text = re.sub(r"[^\w\- ]", "", text)
+    """GitHub's heading anchor: lower case, punctuation other than '-' and '_' dropped, spaces as
+    hyphens (markdown emphasis and code marks are punctuation)."""
+    text = re.sub(r"[^\w\- ]", "", text.strip().lower())
     return text.replace(" ", "-")
 
 
