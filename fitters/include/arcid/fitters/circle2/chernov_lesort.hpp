@@ -27,17 +27,16 @@ struct ChernovLesortOptions {
 // and the exact signed distance
 //   d_i = 2P_i / (1 + √(1 + 4A·P_i)),  P_i = A·z_i + B·x_i + C·y_i + D
 // (N. Chernov, C. Lesort, "Least squares fitting of circles", J. Math. Imaging Vision 23 (2005)
-// 239–252, §3 (arXiv cs/0301001); METHODS.md §2.6). |d_i| is the distance to the circle with
+// 239–252, §3 (arXiv cs/0301001); docs/methods.md §2.11). |d_i| is the distance to the circle with
 // centre −(B, C)/2A and radius 1/(2|A|); at A = 0 it is the distance to the line Bx + Cy + D = 0,
 // so lines are interior points of the parameter space and a step can cross from a circle on one
 // side of a flat sample to the other (Chernov's W example) instead of running away to infinity.
 // Levenberg–Marquardt on (A, D, ϑ) in normalized coordinates, from the chosen algebraic start;
 // steps with 1 + 4AD ≤ 0 or no decrease of F are rejected. When the descent ends at a stationary
 // point no better than the total-least-squares line (a poor local minimum, or a saddle that
-// symmetric data hold the iterates on: the W example from the Kåsa start, whose small circle
-// descends to the symmetric saddle centre (0, 1.02), R = 5.12, F = 82), it is restarted once from
-// that line (A = 0), from which it bends to the better side. A result at or beyond a line
-// (|A| → 0, or F not below the line's) is degenerate_input, never ok. Needs 3 points.
+// symmetric data hold the iterates on: docs/methods.md §2.12), it is restarted once from that line
+// (A = 0). A result at or beyond a line (|A| → 0, or F not below the line's) is degenerate_input,
+// never ok. Needs 3 points.
 Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options = {});
 
 }  // namespace arcid
