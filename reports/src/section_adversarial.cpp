@@ -75,6 +75,8 @@ void render_adversarial(const SectionContext& ctx) {
   family_table(ctx, t, "circle2", "2D circle fitters × cases.");
   family_table(ctx, t, "plane", "Plane fitters × cases (2D cases embedded in a tilted plane).");
   family_table(ctx, t, "circle3", "3D circle fitters × cases (on the svd plane).");
+  family_table(ctx, t, "axis",
+               "Joint-axis methods × cases (docs/axis-methods.md; points = frames × markers).");
   // One bullet per (family, case, expectation, why); the methods are named when the expectation
   // is an exception that not every method of the family on that case shares.
   std::vector<std::string> misses, keys;
