@@ -449,10 +449,8 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
   }
   const nlohmann::ordered_json manifest = {
       {"experiment", "benchmarks"},
-      {"reproduces", "new: speed of every fitter against the one-pass moments kernel (issue 7)"},
+      {"reproduces", "new: speed of every fitter against the one-pass moments kernel"},
       {"seed", 2026},
-      {"trials", 1},
-      {"threads", 1},
       {"git_revision", exp::git_revision()},
       {"build_type", exp::build_type()},
       {"wall_time_s", wall_s},

@@ -8,5 +8,6 @@ arcid_add_module(reports
           src/section_benchmarks.cpp
           src/section_identification.cpp
           src/section_adversarial.cpp
+          src/findings.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -57,6 +57,11 @@ if(ARCID_WITH_MPI)
   set_tests_properties(experiments.mpi_two_ranks PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+# The report's finding generator is internal to the library: the test reads its header.
+arcid_add_test(test_reports
+  SOURCES reports/test_findings.cpp
+  LIBS arcid::reports arcid::experiments)
+target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)

@@ -15,7 +15,7 @@ void measure(const Circle2Fit& fit, const gen::Arc2Trial& t, const Eigen::Matrix
   r.iterations = fit.summary.iterations;
   const bool finite = fit.circle.center.allFinite() && std::isfinite(fit.circle.radius);
   // METHODS.md §4.4: a fit that did not converge, is not finite, or is more than 10× too large
-  // counts as a failure and is kept out of the error statistics.
+  // counts as a failure: an infinite error in the all-trial statistics.
   r.failed = !fit.summary.ok() || !finite || fit.circle.radius > 10.0 * t.truth.radius;
   if (!finite) return;
   const Eigen::Vector3d e(fit.circle.center.x() - t.truth.center.x(),
@@ -55,14 +55,16 @@ std::string timing_csv(const std::vector<Circle2Cell>& cells, const MethodSet& m
 
 // The bound per scenario, from the true points of trial 0 (with uniform spacing every trial has
 // the same points): √(KCR_aa + KCR_bb) is the rms centre error and √KCR_RR the radius sd of an
-// efficient estimator, the reference lines of the error-vs-σ figures.
+// efficient estimator, and kcr_median_center the median centre error of a Gaussian efficient
+// estimator (to set beside median errors), the reference lines of the error-vs-σ figures.
 std::string kcr_csv(const std::vector<Circle2Cell>& cells, std::uint64_t seed) {
-  CsvTable t({"scenario", "kcr_rms_center", "kcr_sd_radius"});
+  CsvTable t({"scenario", "kcr_rms_center", "kcr_median_center", "kcr_sd_radius"});
   for (const Circle2Cell& cell : cells) {
     gen::Engine engine = gen::trial_engine(seed, scenario_id(cell.scenario.name), 0);
     const gen::Arc2Trial trial = gen::make_arc2_trial(cell.arc, cell.noise, engine);
     const Eigen::Matrix3d K = kcr_circle2(trial.truth, trial.true_points, cell.scenario.sigma);
-    t.add(cell.scenario.name).add(std::sqrt(K(0, 0) + K(1, 1))).add(std::sqrt(K(2, 2)));
+    t.add(cell.scenario.name).add(std::sqrt(K(0, 0) + K(1, 1)));
+    t.add(gaussian_norm_median(K.topLeftCorner<2, 2>())).add(std::sqrt(K(2, 2)));
     t.end_row();
   }
   return t.text();

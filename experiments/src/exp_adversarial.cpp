@@ -85,7 +85,7 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
     t.end_row();
   }
   write_file_atomic(dir / "adversarial.csv", t.text());
-  write_manifest(dir, "adversarial", "new: issue 9 adversarial corpus", cfg, 0,
+  write_manifest(dir, "adversarial", "new: every method on inputs chosen to break fitters", cfg, 0,
                  {{"options",
                    {{"large_points", options.large_points},
                     {"circle3_plane_method", "svd"},
@@ -99,7 +99,7 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
 
 Experiment adversarial_experiment() {
   return {"adversarial",
-          "new: issue 9 adversarial corpus",
+          "new: every method on inputs chosen to break fitters",
           "every 2D, plane and 3D circle method on empty, non-finite, coincident, collinear, "
           "extreme and tiny-arc inputs: status, correctness and time per fit",
           0,

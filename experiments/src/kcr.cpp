@@ -1,8 +1,11 @@
 #include "arcid/experiments/kcr.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace arcid::exp {
 
@@ -74,6 +77,41 @@ Eigen::Matrix<double, 6, 1> circle3_error(const Circle3& truth, const Circle3& e
 
 std::vector<std::string> circle3_kcr_parameters() {
   return {"c_e1", "c_e2", "c_n", "w1", "w2", "R"};
+}
+
+double gaussian_norm_median(const Eigen::Matrix2d& C) {
+  if (!C.allFinite()) return std::nan("");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (C + C.transpose()));
+  const double l1 = eig.eigenvalues()(1), l2 = eig.eigenvalues()(0);
+  if (l2 < -1e-12 * std::abs(l1) || l1 < 0.0) return std::nan("");
+  if (l1 == 0.0) return 0.0;
+  // Median of |Z| = 0.6744897…: the one-dimensional limit, also the answer when λ₂ is so small
+  // that the erf argument overflows.
+  constexpr double kHalfNormalMedian = 0.6744897501960817;
+  if (l2 <= 1e-300 * l1) return kHalfNormalMedian * std::sqrt(l1);
+  const auto cdf = [&](double m) {
+    // u = (m/√λ₁)·sin θ removes the square-root end points; composite Simpson in θ.
+    const double a = m / std::sqrt(l1);
+    constexpr int kIntervals = 256;
+    const double h = std::numbers::pi / kIntervals;
+    double sum = 0.0;
+    for (int k = 0; k <= kIntervals; ++k) {
+      const double theta = -0.5 * std::numbers::pi + k * h;
+      const double u = a * std::sin(theta);
+      const double rest = std::max(0.0, m * m - l1 * u * u);
+      const double f = std::exp(-0.5 * u * u) / std::sqrt(2.0 * std::numbers::pi) *
+                       std::erf(std::sqrt(rest / (2.0 * l2))) * a * std::cos(theta);
+      sum += f * (k == 0 || k == kIntervals ? 1.0 : (k % 2 ? 4.0 : 2.0));
+    }
+    return sum * h / 3.0;
+  };
+  // The median lies between the two limits 0.674·√λ₁ and 1.18·√(λ₁ + λ₂).
+  double lo = kHalfNormalMedian * std::sqrt(l1), hi = 1.2 * std::sqrt(l1 + l2);
+  for (int it = 0; it < 100 && hi - lo > 1e-13 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (cdf(mid) < 0.5 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 template <int N>

@@ -3,6 +3,20 @@
 #include <cmath>
 
 namespace arcid::exp {
+namespace {
+
+MetricSummary magnitude(const std::vector<double>& converged, int failures) {
+  return {describe_with_failures(converged, failures), describe(converged)};
+}
+
+MetricSummary signed_metric(const std::vector<double>& converged, int failures) {
+  MetricSummary m{describe(std::vector<double>{}), describe(converged)};
+  if (failures == 0) m.all = m.converged;
+  m.all.count = m.converged.count + failures;
+  return m;
+}
+
+}  // namespace
 
 std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n_scenarios,
                                   int n_methods, std::size_t n_extra) {
@@ -46,14 +60,15 @@ std::vector<SummaryRow> summarize(const std::vector<TrialRecord>& records, int n
       row.trials = c.trials;
       row.failures = c.failures;
       row.mean_iterations = c.iterations / c.trials;
-      row.center_error = describe(c.center);
-      row.radius_error = describe(c.radius);
-      row.abs_radius_error = describe(c.abs_radius);
-      row.q = describe(c.q);
-      row.axis_angle_deg = describe(c.angle);
-      row.axis_distance = describe(c.distance);
-      for (int k = 0; k < kMaxKcrParameters; ++k) row.kcr_ratio[k] = describe(c.kcr_ratio[k]);
-      for (const auto& e : c.extra) row.extra.push_back(describe(e));
+      const int f = c.failures;
+      row.center_error = magnitude(c.center, f);
+      row.radius_error = signed_metric(c.radius, f);
+      row.abs_radius_error = magnitude(c.abs_radius, f);
+      row.q = magnitude(c.q, f);
+      row.axis_angle_deg = magnitude(c.angle, f);
+      row.axis_distance = magnitude(c.distance, f);
+      for (int k = 0; k < kMaxKcrParameters; ++k) row.kcr_ratio[k] = magnitude(c.kcr_ratio[k], f);
+      for (const auto& e : c.extra) row.extra.push_back(magnitude(e, f));
       rows.push_back(std::move(row));
     }
   }

@@ -312,6 +312,54 @@ void write_manifest(const std::filesystem::path& dir, const std::string& experim
   write_file_atomic(dir / "manifest.json", manifest.dump(2) + "\n");
 }
 
+namespace {
+
+// The statistics block of summary.csv, written twice: over all trials (failures as infinite
+// errors; the plain column names) and over the converged trials (suffix "_converged").
+void block_header(std::vector<std::string>& header, const Study& study, const std::string& suffix) {
+  std::vector<std::string> h{
+      "median_center_error", "se_median_center_error", "p90_center_error", "rmse_center",
+      "median_radius_error", "se_median_radius_error", "p90_radius_error", "bias_radius",
+      "se_bias_radius",      "median_bias_radius",     "q_mean_ratio",     "se_q_mean_ratio",
+      "q_median_ratio",      "se_q_median_ratio"};
+  for (const std::string& p : study.kcr_parameters) {
+    h.push_back("mse_kcr_" + p);
+    h.push_back("se_mse_kcr_" + p);
+  }
+  if (study.axis_metrics) {
+    stats_columns(h, "axis_angle_deg");
+    stats_columns(h, "axis_distance");
+  }
+  for (const auto& e : study.extra_metrics) stats_columns(h, e);
+  for (auto& name : h) header.push_back(name + suffix);
+}
+
+void block_values(CsvTable& t, const Study& study, const SummaryRow& r, bool converged) {
+  const auto pick = [converged](const MetricSummary& m) -> const SampleStats& {
+    return converged ? m.converged : m.all;
+  };
+  const double q_median = chi_squared_median(study.q_dof());
+  const SampleStats& center = pick(r.center_error);
+  const SampleStats& abs_radius = pick(r.abs_radius_error);
+  const SampleStats& radius = pick(r.radius_error);
+  const SampleStats& q = pick(r.q);
+  t.add(center.median).add(center.se_median).add(center.p90).add(center.rms);
+  t.add(abs_radius.median).add(abs_radius.se_median).add(abs_radius.p90);
+  t.add(radius.mean).add(radius.se_mean).add(radius.median);
+  t.add(q.mean / study.q_dof()).add(q.se_mean / study.q_dof());
+  t.add(q.median / q_median).add(q.se_median / q_median);
+  for (std::size_t k = 0; k < study.kcr_parameters.size(); ++k) {
+    t.add(pick(r.kcr_ratio[k]).mean).add(pick(r.kcr_ratio[k]).se_mean);
+  }
+  if (study.axis_metrics) {
+    add_stats(t, pick(r.axis_angle_deg));
+    add_stats(t, pick(r.axis_distance));
+  }
+  for (const auto& e : r.extra) add_stats(t, pick(e));
+}
+
+}  // namespace
+
 std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows) {
   std::vector<std::string> header{"scenario", "method", "n_points", "sigma"};
   std::vector<std::string> param_names;
@@ -322,23 +370,12 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
     }
   }
   for (const char* h :
-       {"trials", "failures", "failure_rate", "mean_iterations", "median_center_error",
-        "se_median_center_error", "p90_center_error", "rmse_center", "median_radius_error",
-        "se_median_radius_error", "bias_radius", "se_bias_radius", "median_bias_radius", "q_dof",
-        "q_mean_ratio", "se_q_mean_ratio", "q_median_ratio", "se_q_median_ratio"}) {
+       {"trials", "failures", "failure_rate", "se_failure_rate", "mean_iterations", "q_dof"}) {
     header.emplace_back(h);
   }
-  for (const std::string& p : study.kcr_parameters) {
-    header.push_back("mse_kcr_" + p);
-    header.push_back("se_mse_kcr_" + p);
-  }
-  if (study.axis_metrics) {
-    stats_columns(header, "axis_angle_deg");
-    stats_columns(header, "axis_distance");
-  }
-  for (const auto& e : study.extra_metrics) stats_columns(header, e);
+  block_header(header, study, "");
+  block_header(header, study, "_converged");
   CsvTable t(header);
-  const double q_median = chi_squared_median(study.q_dof());
   for (const SummaryRow& r : rows) {
     const Scenario& s = study.scenarios[static_cast<std::size_t>(r.scenario)];
     t.add(s.name)
@@ -347,22 +384,9 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
         .add(s.sigma);
     for (std::size_t k = 0; k < param_names.size(); ++k) t.add(s.parameters[k].second);
     t.add(r.trials).add(r.failures).add(static_cast<double>(r.failures) / r.trials);
-    t.add(r.mean_iterations);
-    t.add(r.center_error.median).add(r.center_error.se_median).add(r.center_error.p90);
-    t.add(r.center_error.rms);
-    t.add(r.abs_radius_error.median).add(r.abs_radius_error.se_median);
-    t.add(r.radius_error.mean).add(r.radius_error.se_mean).add(r.radius_error.median);
-    t.add(study.q_dof());
-    t.add(r.q.mean / study.q_dof()).add(r.q.se_mean / study.q_dof());
-    t.add(r.q.median / q_median).add(r.q.se_median / q_median);
-    for (std::size_t k = 0; k < study.kcr_parameters.size(); ++k) {
-      t.add(r.kcr_ratio[k].mean).add(r.kcr_ratio[k].se_mean);
-    }
-    if (study.axis_metrics) {
-      add_stats(t, r.axis_angle_deg);
-      add_stats(t, r.axis_distance);
-    }
-    for (const auto& e : r.extra) add_stats(t, e);
+    t.add(failure_rate_se(r.failures, r.trials)).add(r.mean_iterations).add(study.q_dof());
+    block_values(t, study, r, false);
+    block_values(t, study, r, true);
     t.end_row();
   }
   return t.text();

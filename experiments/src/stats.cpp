@@ -11,7 +11,11 @@ double quantile_sorted(std::span<const double> sorted, double p) {
   const double h = p * static_cast<double>(sorted.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+  const double w = h - static_cast<double>(lo);
+  // Failed trials are +inf: inf − inf or 0·inf must not turn a quantile into NaN.
+  if (std::isinf(sorted[lo])) return sorted[lo];
+  if (std::isinf(sorted[hi])) return w > 0.0 ? sorted[hi] : sorted[lo];
+  return sorted[lo] + w * (sorted[hi] - sorted[lo]);
 }
 
 SampleStats describe(std::span<const double> values) {
@@ -29,9 +33,13 @@ SampleStats describe(std::span<const double> values) {
   }
   const double dn = static_cast<double>(n);
   s.mean = sum / dn;
-  double dev_sq = 0.0;  // second pass: no cancellation in the variance
-  for (const double v : sorted) dev_sq += (v - s.mean) * (v - s.mean);
-  s.se_mean = n > 1 ? std::sqrt(dev_sq / (dn - 1.0) / dn) : nan;
+  if (std::isinf(s.mean)) {
+    s.se_mean = s.mean;  // an infinite mean has no finite uncertainty
+  } else {
+    double dev_sq = 0.0;  // second pass: no cancellation in the variance
+    for (const double v : sorted) dev_sq += (v - s.mean) * (v - s.mean);
+    s.se_mean = n > 1 ? std::sqrt(dev_sq / (dn - 1.0) / dn) : nan;
+  }
   s.rms = std::sqrt(sum_sq / dn);
   s.median = quantile_sorted(sorted, 0.5);
   // The ranks n/2 ± √n/2 bracket the median with ≈68 % coverage for any continuous
@@ -41,7 +49,8 @@ SampleStats describe(std::span<const double> values) {
     const double half_width = 0.5 * std::sqrt(dn);
     const double lo = std::max(0.0, 0.5 * dn - half_width) / dn;
     const double hi = std::min(dn, 0.5 * dn + half_width) / dn;
-    s.se_median = 0.5 * (quantile_sorted(sorted, hi) - quantile_sorted(sorted, lo));
+    const double upper = quantile_sorted(sorted, hi);
+    s.se_median = std::isinf(upper) ? upper : 0.5 * (upper - quantile_sorted(sorted, lo));
   }
   s.p10 = quantile_sorted(sorted, 0.10);
   s.p25 = quantile_sorted(sorted, 0.25);
@@ -50,6 +59,19 @@ SampleStats describe(std::span<const double> values) {
   s.min = sorted.front();
   s.max = sorted.back();
   return s;
+}
+
+SampleStats describe_with_failures(std::span<const double> finite, int failures) {
+  std::vector<double> all(finite.begin(), finite.end());
+  all.insert(all.end(), static_cast<std::size_t>(std::max(0, failures)),
+             std::numeric_limits<double>::infinity());
+  return describe(all);
+}
+
+double failure_rate_se(int failures, int trials) {
+  if (trials <= 0) return std::numeric_limits<double>::quiet_NaN();
+  const double p = (failures + 0.5) / (trials + 1.0);
+  return std::sqrt(p * (1.0 - p) / trials);
 }
 
 double chi_squared_median(int dof) {

@@ -87,6 +87,21 @@ void Document::code(const std::string& text) {
   html_ += "<pre>" + html_escape(text) + "</pre>\n";
 }
 
+void Document::summary(const std::vector<std::string>& lines) {
+  html_ += "<div class=\"summary\">\n";
+  for (const auto& l : lines) {
+    md_ += "> " + l + "\n>\n";
+    html_ += "<p>" + html_escape(l) + "</p>\n";
+  }
+  md_ += "\n";
+  html_ += "</div>\n";
+}
+
+void Document::append(const Document& other) {
+  md_ += other.md_;
+  html_ += other.html_;
+}
+
 std::string Document::html(const std::string& title) const {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
          html_escape(title) +
@@ -95,7 +110,8 @@ std::string Document::html(const std::string& title) const {
          "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}"
          "th{background:#eee}caption{font-style:italic;text-align:left}"
          "img{max-width:100%}figcaption{font-style:italic}pre{background:#f6f6f6;"
-         "padding:.5em}</style></head>\n<body>\n" +
+         "padding:.5em}.summary{border-left:4px solid #4477aa;background:#f2f6fb;"
+         "padding:.2em 1em;margin:1em 0}</style></head>\n<body>\n" +
          html_ + "</body></html>\n";
 }
 

@@ -17,6 +17,10 @@ class Document {
   // A figure rendered to figures/<stem>.svg and .png (the page shows the SVG, Markdown the PNG).
   void figure(const std::string& stem, const std::string& caption);
   void code(const std::string& text);
+  // A section's opening summary (a short block of lines, set apart from the body).
+  void summary(const std::vector<std::string>& lines);
+  // Appends another document's content (a section body written separately).
+  void append(const Document& other);
 
   [[nodiscard]] const std::string& markdown() const { return md_; }
   [[nodiscard]] std::string html(const std::string& title) const;

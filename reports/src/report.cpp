@@ -35,7 +35,7 @@ constexpr std::array kSections{
                     &render_ankle_workspace},
     SectionRenderer{"robot-design", "The 2-DOF ankle robot: design check (sec. 3.3)",
                     &render_robot_design},
-    SectionRenderer{"adversarial", "Adversarial inputs: every method on the corpus (issue 9)",
+    SectionRenderer{"adversarial", "Adversarial inputs: every method on inputs chosen to break it",
                     &render_adversarial},
     SectionRenderer{"mpi-scaling", "Scaling of a run over threads and MPI ranks",
                     &render_mpi_scaling},
@@ -50,6 +50,31 @@ nlohmann::json read_manifest(const std::filesystem::path& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
+}
+
+// The section header: only the fields that mean something for this kind of output (a Monte
+// Carlo study has a seed, trials per cell and threads; a benchmark or a deterministic table
+// does not), and only those the manifest records.
+std::string provenance(const nlohmann::json& m) {
+  std::vector<std::string> parts;
+  if (m.contains("reproduces"))
+    parts.push_back("Reproduces: " + m["reproduces"].get<std::string>());
+  const bool monte_carlo = m.contains("scenarios") && m.value("trials", 0) > 0;
+  if (monte_carlo) {
+    parts.push_back("seed " + m["seed"].dump() + ", " + m["trials"].dump() + " trials per cell, " +
+                    m["threads"].dump() + " threads" +
+                    (m.value("ranks", 1) > 1 ? " × " + m["ranks"].dump() + " ranks" : ""));
+  }
+  if (m.contains("build_type") && m.contains("git_revision")) {
+    parts.push_back(m["build_type"].get<std::string>() + " build, revision " +
+                    m["git_revision"].get<std::string>());
+  }
+  if (m.value("wall_time_s", 0.0) > 0.0) {
+    parts.push_back("wall time " + fmt(m["wall_time_s"].get<double>()) + " s");
+  }
+  std::string text;
+  for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? "; " : "") + parts[k];
+  return text + ".";
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
@@ -95,22 +120,22 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
       if (s.experiment == name) renderer = &s;
     }
     doc.heading(2, renderer ? std::string(renderer->title) + " (" + name + ")" : name);
-    std::string provenance =
-        "Reproduces: " + manifest.value("reproduces", std::string("—")) + ". Seed " +
-        manifest["seed"].dump() + ", " + manifest["trials"].dump() + " trials per cell, " +
-        manifest["threads"].dump() + " threads, " + manifest.value("build_type", std::string("?")) +
-        " build, revision " + manifest.value("git_revision", std::string("?")) + ", wall time " +
-        fmt(manifest.value("wall_time_s", 0.0)) + " s.";
-    doc.paragraph(provenance);
-    if (manifest.contains("options") && !manifest["options"].empty()) {
-      doc.code("options used: " + manifest["options"].dump(1));
-    }
-    const SectionContext ctx{dir, out / "figures", manifest, doc};
+    // The renderer writes its body and its summary; the section opens with the summary, then
+    // the provenance, then the body.
+    Document body;
+    std::vector<std::string> summary;
+    const SectionContext ctx{dir, out / "figures", manifest, body, summary};
     if (renderer) {
       renderer->render(ctx);
     } else {
       render_generic_study(ctx);
     }
+    if (!summary.empty()) doc.summary(summary);
+    doc.paragraph(provenance(manifest));
+    if (manifest.contains("options") && !manifest["options"].empty()) {
+      doc.code("options used: " + manifest["options"].dump(1));
+    }
+    doc.append(body);
     ++files.sections;
   }
   files.markdown = out / "report.md";

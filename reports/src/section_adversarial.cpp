@@ -67,7 +67,8 @@ void render_adversarial(const SectionContext& ctx) {
   const Table t = Table::read(ctx.dir / "adversarial.csv");
   ctx.doc.paragraph(
       "Every registered method on every case of the adversarial corpus "
-      "(experiments/adversarial_corpus.hpp; docs/adversarial.md). A cell is the status the "
+      "(experiments/include/arcid/experiments/adversarial_corpus.hpp; docs/adversarial.md). A cell "
+      "is the status the "
       "method returned: ok (and within the case's tolerance of the truth), ok~ (ok but not "
       "within it, which the method's documented exception allows), cap (max_iterations), few "
       "(too_few_points), nonfinite, degen (degenerate_input), numfail (numerical_failure). "
@@ -130,6 +131,15 @@ void render_adversarial(const SectionContext& ctx) {
                       " method × case pairs miss their expectation:");
     ctx.doc.bullets(misses);
   }
+  ctx.summary = {
+      "Every 2D circle, plane and 3D circle method on inputs chosen to break it: empty, "
+      "non-finite, coincident, collinear, extreme and tiny-arc point sets.",
+      "A method passes a case when it returns the expected status (and, when ok, an "
+      "answer within the case's tolerance); never a crash, a hang or a silent NaN.",
+      misses.empty() ? "Every method meets every expectation (" + std::to_string(t.rows()) +
+                           " method × case pairs)."
+                     : std::to_string(misses.size()) + " of " + std::to_string(t.rows()) +
+                           " method × case pairs miss their expectation (listed below)."};
 }
 
 }  // namespace arcid::reports

@@ -50,25 +50,33 @@ void render_ankle_workspace(const SectionContext& ctx) {
   if (render_figure(ctx.figures, "ankle_workspace_position", data.str(),
                     "set xlabel 'X (mm)'\nset ylabel 'Y (mm)'\nset zlabel 'Z (mm)'\n"
                     "set view 60,30\nunset key\nset pm3d depthorder\nset palette rgb 33,13,10\n"
+                    "set cblabel 'Z (mm)'\n"
                     "splot 'ankle_workspace_position.dat' using 1:2:3:3 with pm3d\n")) {
     ctx.doc.figure("ankle_workspace_position",
-                   "Fig. 2(a): the surface traced by P_f over the full input ranges.");
+                   "Fig. 2(a): the surface traced by P_f over the full input ranges (colour: "
+                   "height Z). Look at its extent against Table 1.");
   }
   if (render_figure(ctx.figures, "ankle_workspace_orientation", data.str(),
                     "set xlabel 'roll (deg)'\nset ylabel 'pitch (deg)'\nset zlabel 'yaw (deg)'\n"
                     "set view 60,30\nunset key\nset pm3d depthorder\nset palette rgb 33,13,10\n"
+                    "set cblabel 'yaw (deg)'\n"
                     "splot 'ankle_workspace_orientation.dat' using 4:5:6:6 with pm3d\n")) {
     ctx.doc.figure("ankle_workspace_orientation",
-                   "Fig. 2(b): the rotation workspace (roll, pitch, yaw) of the foot.");
+                   "Fig. 2(b): the rotation workspace (roll, pitch, yaw) of the foot (colour: "
+                   "yaw). Look at its extent against Table 2.");
   }
   ctx.doc.heading(3, "Finding");
   notes.push_back(
       "Tables 1, 2 and the axis angles are reproduced by the Dul & Johnson-derived model "
-      "(KINEMATICS.md 1.2-1.3: Table 2 within its rounding, Table 1 within ~1.4 mm). Table 3 is "
+      "(Table 2 within its rounding, Table 1 within ~1.4 mm). Table 3 is "
       "not reproducible: the seed gives neither the uncertainty intervals nor which parameters "
       "vary, and its Y range does not even contain its own Table 1 range; our numbers use "
       "Isman & Inman ±1 SD on the axis directions.");
   ctx.doc.bullets(notes);
+  ctx.summary = {
+      "The ankle model's workspace: coordinate and orientation ranges of the foot "
+      "(the seed's Tables 1–3 and Fig. 2).",
+      notes.front() + "; " + notes[1] + ".", notes.back()};
 }
 
 }  // namespace arcid::reports

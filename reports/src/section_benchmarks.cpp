@@ -104,6 +104,13 @@ void render_benchmarks(const SectionContext& ctx) {
                   "identify/ankle: identify_two_axes on the simulated ankle protocol (66 + 41 "
                   "points, σ = 0.04 mm, svd + geometric3d, with covariance propagation).");
   }
+  ctx.summary = {
+      "CPU time per fit of every fitter by input size, as multiples of a one-pass "
+      "moments kernel, and the Monte Carlo runner's thread scaling.",
+      "Load average before the run: " +
+          ctx.manifest.value("load_average_before", std::string("not recorded")) +
+          " (timings on a busy machine are upper bounds).",
+      "New: the seed reports no timings, only that the Riemann fit was fast."};
   if (std::filesystem::exists(ctx.dir / "mc.csv")) {
     const Table mc = Table::read(ctx.dir / "mc.csv");
     std::vector<std::vector<std::string>> rows;

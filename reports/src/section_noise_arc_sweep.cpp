@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "findings.hpp"
 #include "gnuplot.hpp"
 #include "sections.hpp"
 
@@ -25,9 +26,10 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
   std::set<double> counts;
   for (std::size_t r = 0; r < s.rows(); ++r) counts.insert(s.number(r, "n_points"));
   ctx.doc.paragraph(
-      "Heat maps: log10 of median q / 2.366 (0 = as accurate as the KCR bound allows; 0.3 = twice "
-      "the efficient error in the Mahalanobis sense) over arc span and σ/R. A cell 'breaks "
-      "down' when median q / 2.366 > 2 or more than 5 % of the fits fail.");
+      "Heat maps: median q / 2.366 over all trials (1 = as accurate as the KCR bound allows; 2 = "
+      "twice the efficient error in the Mahalanobis sense), a failed fit counting as an infinite "
+      "error, over arc span and σ/R; the colour is its log10, the number in each cell its value. "
+      "A cell 'breaks down' when median q / 2.366 > 2 or more than 5 % of the fits fail.");
   std::vector<double> spans, sigmas;
   for (std::size_t r = 0; r < s.rows(); ++r) {
     for (auto [column, list] : {std::pair{"arc_deg", &spans}, std::pair{"sigma_over_r", &sigmas}}) {
@@ -50,12 +52,18 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
   for (const double n : counts) {
     const std::string stem = "noise_arc_sweep_n" + fmt(n);
     std::ostringstream data;
+    // Per cell: x, y, log10 ratio, class (0 clean, 1 more than 5 % failed, 2 median undefined:
+    // half or more failed), label.
     for (const auto& m : methods) {
       for (const auto r : s.where("method", m)) {
         if (s.number(r, "n_points") != n) continue;
+        const double ratio = s.number(r, "q_median_ratio");
+        const double failed = s.number(r, "failure_rate");
+        const int cls = std::isfinite(ratio) ? (failed > 0.05 ? 1 : 0) : 2;
+        const std::string label = cls == 2 ? fmt(100.0 * failed, 2) + "%\\nfail" : fmt(ratio, 2);
         data << position(spans, s.number(r, "arc_deg")) << ' '
              << position(sigmas, s.number(r, "sigma_over_r")) << ' '
-             << std::log10(s.number(r, "q_median_ratio")) << '\n';
+             << (cls == 2 ? 0.0 : std::log10(ratio)) << ' ' << cls << " \"" << label << "\"\n";
       }
       data << "\n\n";
     }
@@ -64,39 +72,57 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
     std::ostringstream body;
     body << "set multiplot layout " << rows << "," << cols
          << "\nset cbrange [-0.5:2]\nset palette defined (-0.5 '#2166ac', 0 '#f7f7f7', 0.3 "
-            "'#fddbc7', 2 '#b2182b')\nunset key\nset xlabel 'arc (deg)' font ',8'\n"
+            "'#fddbc7', 2 '#b2182b')\nunset key\nset xlabel 'arc span (°)' font ',8'\n"
          << "set ylabel 'σ/R' font ',8'\nset tics font ',7'\nset xtics " << tics(spans)
          << "\nset ytics " << tics(sigmas) << "\nset xrange [-0.5:" << spans.size() - 0.5
-         << "]\nset yrange [-0.5:" << sigmas.size() - 0.5 << "]\nunset colorbox\n";
+         << "]\nset yrange [-0.5:" << sigmas.size() - 0.5 << "]\n"
+         << "set cblabel 'log10(median q / 2.366)' font ',7'\nset colorbox\n";
     for (std::size_t b = 0; b < methods.size(); ++b) {
-      if (b + 1 == methods.size()) body << "set colorbox\n";
       body << "set title '" << methods[b] << "' font ',9'\nplot '" << stem << ".dat' index " << b
-           << " using 1:2:3 with image\n";
+           << " using 1:($4 < 2 ? $2 : NaN):(0.5):(0.5):3 with boxxyerror fs solid 1.0 noborder "
+              "lc palette, '' index "
+           << b
+           << " using 1:($4 == 2 ? $2 : NaN):(0.5):(0.5) with boxxyerror fs solid 1.0 noborder "
+              "lc rgb '#8c8c8c', '' index "
+           << b
+           << " using 1:($4 == 1 ? $2 : NaN):(0.5):(0.5) with boxxyerror fs transparent pattern 4 "
+              "noborder lc rgb '#000000', '' index "
+           << b << " using 1:2:5 with labels font ',6'\n";
     }
     body << "unset multiplot\n";
     if (render_figure(ctx.figures, stem, data.str(), body.str(), 1200, 300 * rows)) {
-      ctx.doc.figure(stem, "log10(median q / 2.366) per method, N = " + fmt(n) +
-                               " (white: as accurate as KCR allows; red: worse; colour scale "
-                               "-0.5..2).");
+      ctx.doc.figure(stem,
+                     "Median q / 2.366 over all trials per method, N = " + fmt(n) +
+                         ": the number in each cell; colour log10 of it (white: as accurate "
+                         "as KCR allows, red: worse, blue: below the bound, possible for a "
+                         "biased fit). Grey: half or more of the fits failed (the median is "
+                         "undefined; the cell gives the failure rate). Hatched: more than 5 % "
+                         "failed. Look for where each method's cells turn red or grey: "
+                         "short arcs and high noise.");
     }
   }
-  // Error against σ on the dissertation's 60° arc, with the KCR line.
-  std::map<std::string, double> kcr;
+  // Error against σ on the dissertation's 60° arc, against the bound's median: the median of
+  // ‖e‖ for a Gaussian efficient estimator (kcr.csv), not its rms, so like is set against like.
+  std::map<std::string, double> kcr_median;
   if (std::filesystem::exists(ctx.dir / "kcr.csv")) {
     const Table k = Table::read(ctx.dir / "kcr.csv");
-    for (std::size_t r = 0; r < k.rows(); ++r)
-      kcr[k.at(r, "scenario")] = k.number(r, "kcr_rms_center");
+    if (k.has("kcr_median_center")) {
+      for (std::size_t r = 0; r < k.rows(); ++r) {
+        kcr_median[k.at(r, "scenario")] = k.number(r, "kcr_median_center");
+      }
+    }
   }
   const double n0 = *counts.begin();
   std::ostringstream data;
   std::ostringstream plot;
-  plot << "set logscale xy\nset xlabel 'σ/R'\nset ylabel 'median centre error / R'\n"
+  plot << "set logscale xy\nset xlabel 'noise σ/R'\nset ylabel 'median centre error ‖ĉ − c‖ / R'\n"
        << "set key left top font ',9'\nset grid\nplot ";
   int block = 0;
   for (const auto& m : methods) {
     for (const auto r : s.where("method", m)) {
       if (s.number(r, "n_points") == n0 && s.number(r, "arc_deg") == 60.0) {
-        data << s.number(r, "sigma_over_r") << ' ' << s.number(r, "median_center_error") << '\n';
+        const double v = s.number(r, "median_center_error");
+        data << s.number(r, "sigma_over_r") << ' ' << (std::isfinite(v) ? v : NAN) << '\n';
       }
     }
     data << "\n\n";
@@ -106,38 +132,91 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
   }
   for (std::size_t r = 0; r < s.rows(); ++r) {
     if (s.at(r, "method") == methods.front() && s.number(r, "n_points") == n0 &&
-        s.number(r, "arc_deg") == 60.0 && kcr.count(s.at(r, "scenario"))) {
-      data << s.number(r, "sigma_over_r") << ' ' << kcr[s.at(r, "scenario")] << '\n';
+        s.number(r, "arc_deg") == 60.0 && kcr_median.count(s.at(r, "scenario"))) {
+      data << s.number(r, "sigma_over_r") << ' ' << kcr_median[s.at(r, "scenario")] << '\n';
     }
   }
-  plot << ", 'noise_arc_sweep_sigma.dat' index " << block
-       << " using 1:2 with lines dt 2 lw 2 lc rgb 'black' title 'KCR rms centre error'\n";
-  if (render_figure(ctx.figures, "noise_arc_sweep_sigma", data.str(), plot.str())) {
-    ctx.doc.figure("noise_arc_sweep_sigma",
-                   "Median centre error against σ/R on the 60° arc, N = " + fmt(n0) +
-                       ", with the KCR bound (rms centre error).");
+  if (!kcr_median.empty()) {
+    plot << ", 'noise_arc_sweep_sigma.dat' index " << block
+         << " using 1:2 with lines dt 2 lw 2 lc rgb 'black' title 'KCR: median ‖e‖ of an "
+            "efficient Gaussian estimate'";
   }
+  plot << "\n";
+  if (render_figure(ctx.figures, "noise_arc_sweep_sigma", data.str(), plot.str())) {
+    ctx.doc.figure(
+        "noise_arc_sweep_sigma",
+        "Median centre error over all trials against σ/R on the 60° arc, N = " + fmt(n0) +
+            ", with the bound's median (dashed: the median of ‖e‖ when e is Gaussian "
+            "with the KCR covariance, 0.67–0.83 × its rms). Look at the distance of "
+            "each line above the dashed one: that is the method's loss of efficiency; "
+            "a missing point means half or more of the fits failed.");
+  }
+  // Findings: breakdowns per method, and per cell which methods are tied with the best by the
+  // decision rule (failure rates beside every name).
   std::vector<std::string> findings;
+  int clean_methods = 0;
   for (const auto& m : methods) {
-    int cells = 0, bad = 0;
+    int cells = 0, bad = 0, undefined = 0;
     std::string worst;
     double worst_q = 0;
     for (const auto r : s.where("method", m)) {
       ++cells;
+      if (!std::isfinite(s.number(r, "q_median_ratio"))) ++undefined;
       if (broken(s, r)) {
         ++bad;
         if (s.number(r, "q_median_ratio") > worst_q) {
           worst_q = s.number(r, "q_median_ratio");
-          worst = s.at(r, "scenario");
+          worst = s.at(r, "scenario") + ", median q / 2.366 = " + fmt(worst_q) + ", " +
+                  fmt(100.0 * s.number(r, "failure_rate"), 2) + " % failed";
         }
       }
     }
+    if (bad == 0) ++clean_methods;
     findings.push_back(
         m + ": breaks down in " + std::to_string(bad) + " of " + std::to_string(cells) + " cells" +
-        (bad ? " (worst " + worst + ", median q / 2.366 = " + fmt(worst_q) + ")" : ""));
+        (undefined ? " (" + std::to_string(undefined) + " with half or more of the fits failed)"
+                   : "") +
+        (bad ? "; worst " + worst : ""));
   }
+  const Metric q_metric{"q_median_ratio", "se_q_median_ratio", "median q / 2.366", "", 1.0};
+  std::map<std::string, int> best_or_tied;
+  int decided = 0;
+  const auto scenarios = s.distinct("scenario");
+  for (const auto& scenario : scenarios) {
+    auto vals = values(s, scenario, q_metric);
+    if (vals.size() < 2) continue;
+    const auto best =
+        *std::min_element(vals.begin(), vals.end(), [](const MethodValue& a, const MethodValue& b) {
+          return std::abs(a.value - 1.0) < std::abs(b.value - 1.0);
+        });
+    int tied = 0;
+    for (const auto& v : vals) {
+      if (v.method == best.method || !compare(best, v, 1.0).distinguishable) {
+        ++best_or_tied[v.method];
+        ++tied;
+      }
+    }
+    if (tied == 1) ++decided;
+  }
+  std::string tally =
+      "Closest to the bound (median q / 2.366 nearest 1) or within 2 SE of the "
+      "closest, over " +
+      std::to_string(scenarios.size()) + " cells: ";
+  int k = 0;
+  for (const auto& m : methods)
+    tally += (k++ ? ", " : "") + m + " " + std::to_string(best_or_tied[m]);
+  tally += ". A single method is ahead by more than 2 SE in " + std::to_string(decided) +
+           " cells; in the others the trial count does not separate the leaders.";
+  findings.push_back(tally);
   ctx.doc.heading(3, "Finding");
   ctx.doc.bullets(findings);
+  ctx.summary = {
+      "Every 2D circle fit against the KCR bound over noise σ/R, arc span and point count "
+      "(medians over all trials, failures as infinite errors).",
+      std::to_string(clean_methods) + " of " + std::to_string(methods.size()) +
+          " methods stay within twice the efficient error and 5 % failures in every "
+          "cell; the maps show where the others break down.",
+      "New: the seed studies one setting only (60°, σ = 0.06 R)."};
 }
 
 }  // namespace arcid::reports

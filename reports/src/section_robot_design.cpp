@@ -33,7 +33,7 @@ void render_robot_design(const SectionContext& ctx) {
   findings.push_back("Leg lengths [" + fmt(value("geometry", "leg_length_min"), 3) + ", " +
                      fmt(value("geometry", "leg_length_max"), 3) +
                      "] m against the seed's [0.31, 0.56] m; the difference comes from the "
-                     "assumed platform placement (KINEMATICS.md 2.1 [A]), which the seed does "
+                     "assumed platform placement (an assumption of ours), which the seed does "
                      "not give.");
   const bool singular = value("constrained", "singular_inside_workspace") > 0.5;
   findings.push_back(
@@ -72,11 +72,16 @@ void render_robot_design(const SectionContext& ctx) {
                       "'' using 1:5 with lines title 'dL_2/dt'\nunset multiplot\n",
                       860, 640)) {
       ctx.doc.figure("robot_trajectory",
-                     "Leg lengths and speeds over the default sine-sweep exercise.");
+                     "Leg lengths (top, m) and speeds (bottom, m/s) over the default sine-sweep "
+                     "exercise. Look at the peak speeds against the actuator speed above.");
     }
   }
   ctx.doc.heading(3, "Finding");
   ctx.doc.bullets(findings);
+  ctx.summary = {
+      "The 2-DOF ankle robot's design check: actuator force and speed, leg lengths and "
+      "singularities over the workspace.",
+      findings.front(), findings.back()};
 }
 
 }  // namespace arcid::reports

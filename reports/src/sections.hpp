@@ -17,15 +17,21 @@ struct SectionContext {
   std::filesystem::path figures;  // the report's figures folder
   nlohmann::json manifest;
   Document& doc;
+  // Three lines that open the section, readable without the tables: what was done, what was
+  // found, and whether the dissertation's statement holds (set by the renderer).
+  std::vector<std::string>& summary;
 };
 
-// Compact number formatting for tables ("%.3g", "—" for NaN).
+// Compact number formatting for tables ("%.3g", "—" for NaN, "∞" for +inf: a statistic that
+// failures, counted as infinite errors, make unbounded).
 std::string fmt(double v, int significant = 3);
 // "value ± se" with the standard error in the same number format.
 std::string fmt_se(double v, double se);
 
-// Box plot (quartiles, whiskers to the 5th/95th percentiles) of one metric per method for one
-// scenario, from trials.csv (failed trials excluded). Returns false if gnuplot failed.
+// Box plot (quartiles, whiskers to the 5th/95th percentiles) of |metric| per method for one
+// scenario, from trials.csv, over all trials: a failed trial counts as an infinite error, and a
+// quantile that reaches the failures is drawn to the top edge (the tic label gives the failure
+// rate). Returns false if gnuplot failed.
 bool boxplot_by_method(const SectionContext& ctx, const Table& trials, const std::string& scenario,
                        const std::string& metric, const std::string& stem,
                        const std::string& ylabel, bool log_scale);

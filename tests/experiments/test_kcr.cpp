@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
@@ -30,6 +33,33 @@ TEST(Kcr2, MatchesTheDissertationSettingTable) {
     EXPECT_NEAR(std::sqrt(K(2, 2)), row.sd_R, 6e-4) << row.n;
     EXPECT_LT(K(0, 2) / std::sqrt(K(0, 0) * K(2, 2)), -0.998);
   }
+}
+
+TEST(GaussianNormMedian, KnownLimits) {
+  // Isotropic: ‖e‖ is Rayleigh(σ), median σ√(2 ln 2); one-dimensional: 0.6745σ (median of |Z|).
+  EXPECT_NEAR(gaussian_norm_median(Eigen::Matrix2d::Identity() * 4.0),
+              2.0 * std::sqrt(2.0 * std::log(2.0)), 1e-9);
+  EXPECT_NEAR(gaussian_norm_median(Eigen::Vector2d(9.0, 0.0).asDiagonal()),
+              3.0 * 0.6744897501960817, 1e-12);
+  // Rotation invariance: the same eigenvalues in another frame.
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  const Eigen::Matrix2d D = Eigen::Vector2d(1.0, 0.04).asDiagonal();
+  EXPECT_NEAR(gaussian_norm_median(R * D * R.transpose()), gaussian_norm_median(D), 1e-9);
+  EXPECT_TRUE(std::isnan(gaussian_norm_median(-Eigen::Matrix2d::Identity())));
+}
+
+TEST(GaussianNormMedian, AgreesWithMonteCarlo) {
+  // λ = (1, 0.01), as anisotropic as the 60° arc's centre block: the sample median of 200 000
+  // draws has a standard error ≈ 1.253·σ_m/√n ≈ 0.002 relative; 0.01 is five of them.
+  std::mt19937_64 engine(7);
+  std::normal_distribution<double> z;
+  std::vector<double> norms;
+  for (int k = 0; k < 200000; ++k) norms.push_back(std::hypot(z(engine), 0.1 * z(engine)));
+  std::nth_element(norms.begin(), norms.begin() + 100000, norms.end());
+  const double expected = norms[100000];
+  EXPECT_NEAR(gaussian_norm_median(Eigen::Vector2d(1.0, 0.01).asDiagonal()) / expected, 1.0, 0.01);
 }
 
 TEST(Kcr2, DiscreteBoundConvergesToTheClosedForm) {

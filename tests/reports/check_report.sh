@@ -25,6 +25,15 @@ for manifest in "$in"/*/manifest.json; do
   grep -q "($name)" "$md" || { echo "no section for $name"; exit 1; }
 done
 [ "$(grep -c '<table>' "$html")" -ge 4 ] || { echo "too few tables"; exit 1; }
+# Every method a finding ranks carries its failure rate, and no section names tracker items.
+if grep -E '^- .*(closest to|ahead of|Largest difference)' "$md" | grep -v 'failed)' | grep -q .; then
+  echo "a finding ranks methods without their failure rates"; exit 1
+fi
+if grep -Eiq '\bissue [0-9]+' "$md"; then echo "the report names a tracker item"; exit 1; fi
+# Every section opens with its summary (a quoted block right after the heading).
+if awk '/^## /{h=1; next} h && NF {if ($0 !~ /^>/) bad=1; h=0} END {exit !bad}' "$md"; then
+  echo "a section does not open with its summary"; exit 1
+fi
 # Every figure the report references exists (gnuplot is a dependency, so there must be some).
 figures=$(grep -o 'figures/[a-z0-9_]*\.svg' "$html" | sort -u)
 [ -n "$figures" ] || { echo "no figures"; exit 1; }

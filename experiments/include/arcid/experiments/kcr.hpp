@@ -43,6 +43,15 @@ Eigen::Matrix<double, 6, 1> circle3_error(const Circle3& truth, const Circle3& e
 // Names of circle3_error's components, for Study::kcr_parameters: (c_e1, c_e2, c_n, w1, w2, R).
 std::vector<std::string> circle3_kcr_parameters();
 
+// Median of ‖e‖ for a zero-mean Gaussian e with covariance C (2×2: the centre block of a
+// circle's bound), so a median centre error can be set against the bound like with like.
+// With eigenvalues λ₁ ≥ λ₂ of C, ‖e‖² = λ₁Z₁² + λ₂Z₂² (Zᵢ standard normal) and
+//   P(‖e‖ ≤ m) = ∫ φ(u)·erf(√((m² − λ₁u²)/(2λ₂))) du  over |u| ≤ m/√λ₁,
+// solved for P = ½ by bisection. Against the rms bound √(tr C): isotropic C gives the median
+// σ√(2 ln 2) = √(ln 2)·rms ≈ 0.833·rms; a degenerate C (λ₂ = 0) gives 0.674·√λ₁ = 0.674·rms.
+// NaN when C is not a finite positive semi-definite matrix.
+double gaussian_norm_median(const Eigen::Matrix2d& C);
+
 // q = eᵀ·K⁻¹·e; NaN when K is not positive definite.
 template <int N>
 double mahalanobis_squared(const Eigen::Matrix<double, N, 1>& e,

@@ -37,7 +37,7 @@ struct TrialRecord {
   FitStatus status = FitStatus::not_run;
   int iterations = 0;
   // A failure (METHODS.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed trials
-  // count in failure_rate and are excluded from every error statistic.
+  // count in failure_rate and as an infinite error in the all-trial statistics (SummaryRow).
   bool failed = true;
   double center_error = kNaNd;
   double radius_error = kNaNd;
@@ -60,15 +60,26 @@ struct Scenario {
   std::vector<std::pair<std::string, double>> parameters;  // e.g. {"arc_deg", 60}
 };
 
+// One metric of a cell, two ways. `all`: over every trial, a failed trial counting as an
+// infinite error, so a method that gives up on the hardest trials cannot look more accurate for
+// it (its median is finite while fewer than half failed; its mean is infinite after one
+// failure). `converged`: over the trials that did not fail only (conditional on success).
+// A signed metric (radius_error) has no value for a failure, so its `all` statistics are NaN
+// (undefined) whenever a trial failed, and equal `converged` otherwise.
+struct MetricSummary {
+  SampleStats all;
+  SampleStats converged;
+};
+
 struct SummaryRow {
   int scenario = 0;
   int method = 0;
   int trials = 0;
   int failures = 0;
   double mean_iterations = 0.0;
-  SampleStats center_error, radius_error, abs_radius_error, q, axis_angle_deg, axis_distance;
-  std::array<SampleStats, kMaxKcrParameters> kcr_ratio;
-  std::vector<SampleStats> extra;
+  MetricSummary center_error, radius_error, abs_radius_error, q, axis_angle_deg, axis_distance;
+  std::array<MetricSummary, kMaxKcrParameters> kcr_ratio;
+  std::vector<MetricSummary> extra;  // error magnitudes (≥ 0), as the experiments define them
 };
 
 // Groups records by (scenario, method), in scenario-major order of first appearance.

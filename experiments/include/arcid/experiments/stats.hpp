@@ -16,11 +16,23 @@ struct SampleStats {
   double min, max;
 };
 
-// NaN entries are an error of the caller (failed trials are filtered before); an empty sample
-// gives count 0 and NaN statistics.
+// NaN entries are an error of the caller; an empty sample gives count 0 and NaN statistics.
+// +inf entries are allowed and stand for failed trials (an error larger than any measured one):
+// then mean, se_mean and rms are +inf, and a quantile is +inf exactly when it reaches into the
+// failures (the median stays finite while fewer than half of the trials failed).
 SampleStats describe(std::span<const double> values);
 
-// Linear-interpolation quantile (Hyndman & Fan type 7) of sorted data, p ∈ [0, 1].
+// The all-trial statistics of an error magnitude: `finite` are the errors of the converged
+// trials, and each of the `failures` failed trials counts as an infinite error.
+SampleStats describe_with_failures(std::span<const double> finite, int failures);
+
+// Binomial standard error √(p̃(1−p̃)/n) of a failure rate failures/trials, with the rate
+// smoothed to p̃ = (failures + ½)/(trials + 1) so that "0 of n failed" does not get an SE of 0
+// (which would make any other rate look significantly different from it).
+double failure_rate_se(int failures, int trials);
+
+// Linear-interpolation quantile (Hyndman & Fan type 7) of sorted data, p ∈ [0, 1]; +inf when
+// it interpolates towards a +inf entry.
 double quantile_sorted(std::span<const double> sorted, double p);
 
 // Medians of χ²_k used to normalise q = eᵀ·KCR⁻¹·e (METHODS.md §4.4): median χ²₃ = 2.366.
