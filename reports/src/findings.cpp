@@ -22,7 +22,7 @@ std::string with_unit(const std::string& text, const std::string& unit) {
   return unit.empty() ? text : text + " " + unit;
 }
 
-std::string percent(double rate) { return fmt(100.0 * rate, 2) + " %"; }
+std::string percent(double rate) { return fmt(100.0 * rate, 3) + " %"; }
 
 }  // namespace
 
@@ -67,7 +67,7 @@ std::string describe(const MethodValue& m, const std::string& unit) {
   return m.method + " (" + value + "; " + percent(m.failure_rate) + " failed)";
 }
 
-std::string describe(const Comparison& c, const std::string& unit) {
+std::string describe(const Comparison& c, const std::string& unit, bool ratio) {
   const std::string pair = describe(c.better, unit) + " vs " + describe(c.worse, unit);
   const int n = std::max(c.better.trials, c.worse.trials);
   if (std::isinf(c.worse.value)) {
@@ -86,14 +86,16 @@ std::string describe(const Comparison& c, const std::string& unit) {
     std::string text = pair + ": indistinguishable at " + std::to_string(n) + " trials";
     if (c.difference == 0.0) return text + " (equal values)";
     text += " (" + diff;
-    if (c.trials_to_settle > 0) {
+    if (c.trials_to_settle > 100LL * n) {
+      text += "; too small to settle with a practical trial count";
+    } else if (c.trials_to_settle > 0) {
       text += "; about " + std::to_string(c.trials_to_settle) + " trials would settle it";
     }
     return text + ")";
   }
   std::string text = pair + ": ";
   const double low = std::abs(c.better.value), high = std::abs(c.worse.value);
-  if (c.target == 0.0 && low > 0.0 && std::signbit(c.better.value) == std::signbit(c.worse.value)) {
+  if (ratio && low > 0.0 && std::signbit(c.better.value) == std::signbit(c.worse.value)) {
     text += fmt(high / low) + "× (";
   } else {
     text += "(";
@@ -136,8 +138,10 @@ std::vector<std::string> every_metric_findings(const Table& summary, const std::
         tied.push_back(vals[k].method + " (" + percent(vals[k].failure_rate) + " failed)");
       }
     }
-    std::string text =
-        metric.label + ": closest to " + fmt(metric.target) + ": " + describe(best, metric.unit);
+    const std::string best_is = metric.target != 0.0 ? "closest to " + fmt(metric.target)
+                                : metric.is_signed   ? std::string("closest to 0")
+                                                     : std::string("lowest");
+    std::string text = metric.label + ": " + best_is + ": " + describe(best, metric.unit);
     if (tied.empty()) {
       text += ", ahead of every other method by more than 2 SE";
     } else if (tied.size() + 1 == vals.size()) {
@@ -149,10 +153,12 @@ std::vector<std::string> every_metric_findings(const Table& summary, const std::
       text += "; indistinguishable from it at " + std::to_string(best.trials) + " trials: " + names;
     }
     const Comparison widest = compare(best, vals.back(), metric.target);
-    text += ". Largest difference: " + describe(widest, metric.unit) + ".";
-    const double low = distance(best, metric.target);
-    const double high = distance(vals.back(), metric.target);
-    const double spread = widest.distinguishable ? (low > 0 ? high / low : INFINITY) : 1.0;
+    text += ". Largest difference: " + describe(widest, metric.unit, !metric.is_signed) + ".";
+    // How far apart the extremes are, as the worst value over the best (not for a signed
+    // error, whose best is near 0, nor for a difference within 2 SE).
+    const double low = std::abs(best.value), high = std::abs(vals.back().value);
+    const double spread =
+        widest.distinguishable && !metric.is_signed ? (low > 0 ? high / low : INFINITY) : 1.0;
     lines.push_back({spread, metric.label, text});
   }
   std::vector<std::string> out;
@@ -161,13 +167,13 @@ std::vector<std::string> every_metric_findings(const Table& summary, const std::
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const Line& x, const Line& y) { return x.spread > y.spread; });
   std::string summary_line =
-      "Where the methods differ most (worst/best distance from the ideal, "
-      "differences of at least 2 SE only): ";
+      "Where the methods differ most (worst over best value, differences of at least 2 SE "
+      "only): ";
   int listed = 0;
   for (const auto& l : ranked) {
     if (l.spread <= 1.0 || listed == 3) break;
     summary_line += (listed++ ? "; " : "") + l.metric + " " +
-                    (std::isinf(l.spread) ? std::string("(best exact)") : fmt(l.spread) + "×");
+                    (std::isinf(l.spread) ? std::string("(best is 0)") : fmt(l.spread) + "×");
   }
   if (listed == 0) summary_line += "nowhere: every difference is within 2 SE at this trial count";
   out.insert(out.begin(), summary_line + ".");
@@ -188,15 +194,15 @@ std::optional<std::string> check_claim(const Table& summary, const std::string& 
   if (a == nullptr || b == nullptr) return std::nullopt;
   const Comparison c = compare(*a, *b, claim.metric.target);
   std::string verdict;
-  if (claim.equal) {
-    verdict = c.distinguishable ? "does not hold" : "holds at this trial count";
-  } else if (c.distinguishable) {
+  if (c.distinguishable) {
     verdict = c.better.method == claim.a ? "holds" : "does not hold";
+  } else if (claim.at_least_as_good) {
+    verdict = "holds at this trial count (no difference of 2 SE)";
   } else {
     verdict = "not settled at " + std::to_string(std::max(a->trials, b->trials)) + " trials";
   }
   return "Seed: " + claim.claim + " — " + verdict + " (" + claim.metric.label + ": " +
-         describe(c, claim.metric.unit) + ").";
+         describe(c, claim.metric.unit, !claim.metric.is_signed) + ").";
 }
 
 }  // namespace arcid::reports

@@ -21,11 +21,12 @@ namespace arcid::reports {
 // One column of summary.csv a finding compares: an error (better when smaller), or a ratio to
 // the KCR bound (better when closer to `target` = 1).
 struct Metric {
-  std::string column;     // e.g. "median_center_error" (all trials, failures as infinite)
-  std::string se_column;  // its standard error, "" when it has none
-  std::string label;      // e.g. "median centre distance"
-  std::string unit;       // e.g. "mm", "°", "" (appended to values)
-  double target = 0.0;    // the ideal value: 0 for errors, 1 for ratios to the bound
+  std::string column;      // e.g. "median_center_error" (all trials, failures as infinite)
+  std::string se_column;   // its standard error, "" when it has none
+  std::string label;       // e.g. "median centre distance"
+  std::string unit;        // e.g. "mm", "°", "" (appended to values)
+  double target = 0.0;     // the ideal value: 0 for errors, 1 for ratios to the bound
+  bool is_signed = false;  // a signed error (a bias): compared by |value|, no ratios
 };
 
 // A method's value on one metric in one scenario.
@@ -54,8 +55,9 @@ Comparison compare(const MethodValue& a, const MethodValue& b, double target = 0
 
 // "name (value ± se unit; f % failed)"; a value of +inf reads "undefined: half or more failed".
 std::string describe(const MethodValue& m, const std::string& unit);
-// "A … vs B …: 2.8× (difference d ± se, k SE)" or "… indistinguishable at n trials (…)".
-std::string describe(const Comparison& c, const std::string& unit);
+// "A … vs B …: 2.8× (difference d ± se, k SE)" or "… indistinguishable at n trials (…)"; the
+// ratio only when `ratio` (not for signed errors).
+std::string describe(const Comparison& c, const std::string& unit, bool ratio = true);
 
 // The values of `metric` for every method of `scenario` in a summary table (rows in file order).
 std::vector<MethodValue> values(const Table& summary, const std::string& scenario,
@@ -67,13 +69,13 @@ std::vector<MethodValue> values(const Table& summary, const std::string& scenari
 std::vector<std::string> every_metric_findings(const Table& summary, const std::string& scenario,
                                                const std::vector<Metric>& metrics);
 
-// A statement of the seed checked against the data: `claim` holds when method `a` is better
-// than (or, with `equal`, indistinguishable from) method `b` on `metric`.
+// A statement of the seed checked against the data: method `a` is better than method `b` on
+// `metric` (or, with `at_least_as_good`, not worse: better or indistinguishable).
 struct SeedClaim {
   std::string claim;  // the seed's words, paraphrased
   std::string a, b;
   Metric metric;
-  bool equal = false;  // the claim is "a is as good as b" rather than "a is better than b"
+  bool at_least_as_good = false;
 };
 // "Seed: <claim> — holds / does not hold / not settled at n trials: <comparison>"; nullopt when
 // the table lacks a method or the metric.

@@ -48,8 +48,8 @@ bool boxplot_by_method(const SectionContext& ctx, const Table& trials, const std
     if (box.v.empty()) continue;
     std::sort(box.v.begin(), box.v.end());
     if (failures > 0) {
-      box.label +=
-          "\\n" + fmt(100.0 * failures / static_cast<double>(box.v.size()), 2) + " % failed";
+      box.label += "\\n" + fmt(100.0 * failures / static_cast<double>(box.v.size()), 3) +
+                   " %% failed";  // %% : gnuplot tic labels are formats
     }
     boxes.push_back(std::move(box));
   }

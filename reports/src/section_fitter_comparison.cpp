@@ -31,7 +31,7 @@ std::vector<Metric> circle2_metrics() {
       {"median_radius_error", "se_median_radius_error", "median |R̂ − R|", "R", 0.0},
       {"q_median_ratio", "se_q_median_ratio", "median q / 2.366", "", 1.0},
       {"bias_radius_converged", "se_bias_radius_converged", "radius bias (converged trials)", "R",
-       0.0},
+       0.0, true},
       {"q_mean_ratio_converged", "se_q_mean_ratio_converged", "mean q / 3 (converged trials)", "",
        1.0},
       {"mse_kcr_a_converged", "se_mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0},
@@ -99,7 +99,6 @@ void render_fitter_comparison(const SectionContext& ctx) {
         "N = " + n + " (" + summary.at(rows.front(), "trials") +
             " trials; ± one standard error; medians over all trials, failures as "
             "infinite errors).");
-    findings.push_back("N = " + n + ".");
     for (auto& line : every_metric_findings(summary, scenario, circle2_metrics())) {
       findings.push_back("N = " + n + ", " + line);
     }

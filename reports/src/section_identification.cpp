@@ -47,8 +47,8 @@ constexpr const char* kNonlinear = "lm+constrained";      // the seed's nonlinea
 // The seed's figures 5 and 6 as it presents them: linear against nonlinear identification, one
 // bar per method and parameter with its error bar; here the bar is the median over all trials
 // and the error bar the 25th–75th percentile, per noise level.
-bool seed_figure(const SectionContext& ctx, const Table& trials, const std::string& stem,
-                 const std::vector<std::string>& scenarios) {
+bool seed_figure(const SectionContext& ctx, const Table& summary, const Table& trials,
+                 const std::string& stem, const std::vector<std::string>& scenarios) {
   const struct {
     const char* column;
     const char* title;
@@ -81,14 +81,15 @@ bool seed_figure(const SectionContext& ctx, const Table& trials, const std::stri
   }
   std::string tics = "(";
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
-    tics += (k ? ", \"" : "\"") + scenarios[k] + "\" " + std::to_string(k);
+    const std::string sigma = summary.at(summary.where("scenario", scenarios[k]).front(), "sigma");
+    tics += (k ? ", \"" : "\"") + sigma + " mm\" " + std::to_string(k);
   }
   tics += ")";
   std::ostringstream body;
   body << "set multiplot layout 1,4\nset style fill solid 0.5 border -1\nset boxwidth 0.35\n"
        << "set logscale y\nset grid ytics\nset xtics " << tics << " font ',8'\n"
        << "set xrange [-0.6:" << scenarios.size() - 0.4 << "]\nset xlabel 'noise σ' font ',9'\n"
-       << "set key top left font ',8'\n";
+       << "set key top left font ',8'\nset offsets 0, 0, graph 0.35, 0\n";
   int block = 0;
   for (const auto& panel : panels) {
     body << "set title '" << panel.title << "' font ',10'\nset ylabel '" << panel.title
@@ -100,6 +101,7 @@ bool seed_figure(const SectionContext& ctx, const Table& trials, const std::stri
          << "index " << block + 1
          << " using ($1+0.18):2:3:4 with yerrorbars lc rgb 'black' pt 0 notitle\n";
     block += 2;
+    body << "unset key\n";  // one legend, in the first panel
   }
   body << "unset multiplot\n";
   return render_figure(ctx.figures, stem, data.str(), body.str(), 1200, 380);
@@ -149,8 +151,8 @@ void render_identification(const SectionContext& ctx) {
     for (const char* column : {"median_axis_angle_deg", "median_axis_distance", "median_a_error"}) {
       if (auto text = check_claim(
               s, scenario,
-              {scenario + ": the linear method (SVD + Riemann) is as accurate as the nonlinear one "
-                          "(LM + constrained sphere)",
+              {scenario + ": the linear method (SVD + Riemann) is at least as accurate as the "
+                          "nonlinear one (LM + constrained sphere)",
                kLinear, kNonlinear, metric_named(column), true})) {
         if (std::string(column) == "median_axis_distance") seed_position = *text;
         seed.push_back(*text);
@@ -184,7 +186,7 @@ void render_identification(const SectionContext& ctx) {
   std::string file = stem;
   std::replace(file.begin(), file.end(), '-', '_');
   const bool fig6 = stem.find("experimental") != std::string::npos;
-  if (seed_figure(ctx, trials, file + "_seed_figure", scenarios)) {
+  if (seed_figure(ctx, s, trials, file + "_seed_figure", scenarios)) {
     ctx.doc.figure(file + "_seed_figure",
                    std::string("As the seed's Fig. ") + (fig6 ? "6" : "5") +
                        ": linear (SVD plane + projected Riemann) against nonlinear (LM plane + "
@@ -245,7 +247,7 @@ void render_observability(const SectionContext& ctx) {
          o.at(r, "jacobian") == "plane"
              ? fmt_se(cell(s, set, "svd+geometric3d", "median_axis_angle_deg"),
                       cell(s, set, "svd+geometric3d", "se_median_axis_angle_deg")) +
-                   " (" + fmt(100.0 * cell(s, set, "svd+geometric3d", "failure_rate"), 2) +
+                   " (" + fmt(100.0 * cell(s, set, "svd+geometric3d", "failure_rate"), 3) +
                    " % failed)"
              : std::string("")});
   }

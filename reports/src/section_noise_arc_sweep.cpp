@@ -60,7 +60,10 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
         const double ratio = s.number(r, "q_median_ratio");
         const double failed = s.number(r, "failure_rate");
         const int cls = std::isfinite(ratio) ? (failed > 0.05 ? 1 : 0) : 2;
-        const std::string label = cls == 2 ? fmt(100.0 * failed, 2) + "%\\nfail" : fmt(ratio, 2);
+        // The colour saturates at 100 (log10 = 2); so does the label, which must fit its cell.
+        const std::string label = cls == 2       ? fmt(100.0 * failed, 3) + "%\\nfail"
+                                  : ratio >= 100 ? std::string(">100")
+                                                 : fmt(ratio, 2);
         data << position(spans, s.number(r, "arc_deg")) << ' '
              << position(sigmas, s.number(r, "sigma_over_r")) << ' '
              << (cls == 2 ? 0.0 : std::log10(ratio)) << ' ' << cls << " \"" << label << "\"\n";
@@ -167,7 +170,7 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
         if (s.number(r, "q_median_ratio") > worst_q) {
           worst_q = s.number(r, "q_median_ratio");
           worst = s.at(r, "scenario") + ", median q / 2.366 = " + fmt(worst_q) + ", " +
-                  fmt(100.0 * s.number(r, "failure_rate"), 2) + " % failed";
+                  fmt(100.0 * s.number(r, "failure_rate"), 3) + " % failed";
         }
       }
     }

@@ -90,7 +90,7 @@ TEST(Findings, FindsAPlantedDifference) {
   const auto lines = every_metric_findings(t, "s", {kCentre});
   ASSERT_EQ(lines.size(), 2u);  // the "where they differ most" line and one per metric
   EXPECT_TRUE(contains(lines[0], "median centre distance 2.81×")) << lines[0];
-  EXPECT_TRUE(contains(lines[1], "closest to 0: hyper (2.24 ± 0.05 mm; 0 % failed)")) << lines[1];
+  EXPECT_TRUE(contains(lines[1], "lowest: hyper (2.24 ± 0.05 mm; 0 % failed)")) << lines[1];
   // hyper and geometric are tied (0.01 apart, se_d 0.07): named as indistinguishable, not ranked.
   EXPECT_TRUE(contains(lines[1], "indistinguishable from it at 1000 trials: geometric"))
       << lines[1];
@@ -100,6 +100,11 @@ TEST(Findings, FindsAPlantedDifference) {
       t, "s", {"the nonlinear method is as accurate", "lm+constrained", "hyper", kCentre, true});
   ASSERT_TRUE(claim.has_value());
   EXPECT_TRUE(contains(*claim, "does not hold")) << *claim;
+  const auto reverse = check_claim(
+      t, "s",
+      {"the linear method is at least as accurate", "hyper", "lm+constrained", kCentre, true});
+  ASSERT_TRUE(reverse.has_value());
+  EXPECT_TRUE(contains(*reverse, "— holds (")) << *reverse;
 }
 
 TEST(Findings, DoesNotRankAPlantedTie) {
@@ -156,7 +161,7 @@ TEST(Findings, AMethodThatGivesUpOnHardTrialsDoesNotLookBetter) {
   const auto lines = every_metric_findings(
       t, "s", {{"failure_rate", "se_failure_rate", "failure rate", "", 0.0}, kCentre});
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_TRUE(contains(lines[1], "closest to 0: steady (0 ± ")) << lines[1];  // failure rate
+  EXPECT_TRUE(contains(lines[1], "lowest: steady (0 ± ")) << lines[1];  // failure rate
   EXPECT_TRUE(contains(lines[1], "ahead of every other method")) << lines[1];
   EXPECT_TRUE(contains(lines[2], "every method is indistinguishable")) << lines[2];
   EXPECT_TRUE(contains(lines[2], "30 % failed")) << lines[2];
