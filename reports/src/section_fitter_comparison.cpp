@@ -103,6 +103,14 @@ void render_fitter_comparison(const SectionContext& ctx) {
       findings.push_back("N = " + n + ", " + line);
     }
     if (!ns.empty()) {
+      const auto failed = [&](const std::string& method) {
+        for (const auto r : rows) {
+          if (summary.at(r, "method") == method) {
+            return fmt(100.0 * summary.number(r, "failure_rate"), 3) + " % failed";
+          }
+        }
+        return std::string("failure rate unknown");
+      };
       std::vector<Ranked> by_time;
       for (const auto r : rows) {
         const auto it = ns.find({scenario, summary.at(r, "method")});
@@ -114,11 +122,11 @@ void render_fitter_comparison(const SectionContext& ctx) {
                            ", time per fit (one timing per method, no standard "
                            "error: read small differences as noise): fastest " +
                            by_time.front().method + " (" + fmt(by_time.front().value / 1000.0) +
-                           " µs)";
+                           " µs; " + failed(by_time.front().method) + ")";
       if (rank_of(by_time, "riemann") > 0) {
         timing += "; Riemann ranks " + std::to_string(rank_of(by_time, "riemann")) + " of " +
                   std::to_string(by_time.size()) + " (" + fmt(ns[{scenario, "riemann"}] / 1000.0) +
-                  " µs)";
+                  " µs; " + failed("riemann") + ")";
       }
       findings.push_back(timing + ".");
     }

@@ -192,14 +192,14 @@ void render_identification(const SectionContext& ctx) {
                        ": linear (SVD plane + projected Riemann) against nonlinear (LM plane + "
                        "constrained sphere) identification, per parameter and noise level; bars: "
                        "median over all trials, error bars: 25th–75th percentile (log scale). "
-                       "Look at the position and a panels: that is where the two methods part.");
+                       "Look for pairs of bars that differ by more than their error bars.");
   }
   if (boxplot_by_method(ctx, trials, last, "axis_distance", file + "_stj_position",
                         "STJ axis position error (mm)", true)) {
     ctx.doc.figure(file + "_stj_position",
                    "STJ axis position error per method, " + last +
-                       " (all trials, log scale). Look at the nonlinear pipelines against the "
-                       "projected fits and geometric3d.");
+                       " (all trials, log scale). Look at the nonlinear (…+constrained) pipelines "
+                       "against the projected fits and geometric3d.");
   }
   if (boxplot_by_method(ctx, trials, last, "axis_angle_deg", file + "_stj_angle",
                         "STJ axis direction error (°)", true)) {
@@ -207,6 +207,42 @@ void render_identification(const SectionContext& ctx) {
                    "STJ axis direction error per method, " + last +
                        " (all trials, log scale). Every svd+… pipeline takes its direction from "
                        "the same SVD plane normal, so their boxes coincide.");
+  }
+  // Fig. 6's statement: with the experimental protocol's fewer points the two methods deviate
+  // more from each other than on the simulated one. Checked per noise level on the STJ position
+  // error when the simulated run's folder sits beside this one.
+  const auto simulated = ctx.dir.parent_path() / "identification-simulated" / "summary.csv";
+  if (fig6 && std::filesystem::exists(simulated)) {
+    const Table sim = Table::read(simulated);
+    const Metric& position = metric_named("median_axis_distance");
+    const auto gap = [&](const Table& t, const std::string& scenario,
+                         const std::string& label) -> std::optional<MethodValue> {
+      const MethodValue* lin = nullptr;
+      const MethodValue* nonlin = nullptr;
+      const auto vals = values(t, scenario, position);
+      for (const auto& v : vals) {
+        if (v.method == kLinear) lin = &v;
+        if (v.method == kNonlinear) nonlin = &v;
+      }
+      if (lin == nullptr || nonlin == nullptr) return std::nullopt;
+      return MethodValue{
+          label, std::abs(lin->value - nonlin->value), std::hypot(lin->se, nonlin->se),
+          std::max(lin->failure_rate, nonlin->failure_rate), std::max(lin->trials, nonlin->trials)};
+    };
+    for (const auto& scenario : scenarios) {
+      const auto g_exp = gap(s, scenario, "experimental protocol");
+      const auto g_sim = gap(sim, scenario, "simulated protocol");
+      if (!g_exp || !g_sim) continue;
+      const Comparison c = compare(*g_sim, *g_exp);
+      const std::string verdict = !c.distinguishable                        ? "not settled"
+                                  : c.better.method == "simulated protocol" ? "holds"
+                                                                            : "does not hold";
+      seed.push_back(
+          "Seed (Fig. 6): with fewer points the deviation between the linear and the "
+          "nonlinear method is larger — " +
+          verdict + " at " + scenario + " (gap in median STJ position error between " + kLinear +
+          " and " + kNonlinear + ": " + describe(c, "mm") + ").");
+    }
   }
   ctx.doc.heading(3, "Finding");
   ctx.doc.bullets(findings);
