@@ -119,7 +119,7 @@ void render_noise_arc_sweep(const SectionContext& ctx) {
   std::ostringstream data;
   std::ostringstream plot;
   plot << "set logscale xy\nset xlabel 'noise σ/R'\nset ylabel 'median centre error ‖ĉ − c‖ / R'\n"
-       << "set key left top font ',9'\nset grid\nplot ";
+       << "set key outside right top font ',8'\nset grid\nplot ";
   int block = 0;
   for (const auto& m : methods) {
     for (const auto r : s.where("method", m)) {
