@@ -36,8 +36,9 @@ struct TrialRecord {
   std::int64_t trial = 0;
   FitStatus status = FitStatus::not_run;
   int iterations = 0;
-  // A failure (METHODS.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed trials
-  // count in failure_rate and as an infinite error in the all-trial statistics (SummaryRow).
+  // A failure (docs/methods.md §4.4): status not ok, a non-finite estimate, or R̂ > 10 R. Failed
+  // trials count in failure_rate and as an infinite error in the all-trial statistics
+  // (SummaryRow).
   bool failed = true;
   double center_error = kNaNd;
   double radius_error = kNaNd;

@@ -35,7 +35,7 @@ double failure_rate_se(int failures, int trials);
 // it interpolates towards a +inf entry.
 double quantile_sorted(std::span<const double> sorted, double p);
 
-// Medians of χ²_k used to normalise q = eᵀ·KCR⁻¹·e (METHODS.md §4.4): median χ²₃ = 2.366.
+// Medians of χ²_k used to normalise q = eᵀ·KCR⁻¹·e (docs/methods.md §4.4): median χ²₃ = 2.366.
 double chi_squared_median(int dof);
 
 }  // namespace arcid::exp
