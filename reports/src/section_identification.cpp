@@ -194,19 +194,19 @@ void render_identification(const SectionContext& ctx) {
                        "median over all trials, error bars: 25th–75th percentile (log scale). "
                        "Look for pairs of bars that differ by more than their error bars.");
   }
-  if (boxplot_by_method(ctx, trials, last, "axis_distance", file + "_stj_position",
-                        "STJ axis position error (mm)", true)) {
-    ctx.doc.figure(file + "_stj_position",
-                   "STJ axis position error per method, " + last +
-                       " (all trials, log scale). Look at the nonlinear (…+constrained) pipelines "
-                       "against the projected fits and geometric3d.");
-  }
-  if (boxplot_by_method(ctx, trials, last, "axis_angle_deg", file + "_stj_angle",
-                        "STJ axis direction error (°)", true)) {
-    ctx.doc.figure(file + "_stj_angle",
-                   "STJ axis direction error per method, " + last +
-                       " (all trials, log scale). Every svd+… pipeline takes its direction from "
-                       "the same SVD plane normal, so their boxes coincide.");
+  const struct {
+    const char *metric, *suffix, *label, *look;
+  } boxes[] = {{"axis_distance", "_stj_position", "STJ axis position error (mm)",
+                "Look at the nonlinear (…+constrained) pipelines against the projected fits and "
+                "geometric3d."},
+               {"axis_angle_deg", "_stj_angle", "STJ axis direction error (°)",
+                "Every svd+… pipeline takes its direction from the same SVD plane normal, so "
+                "their boxes coincide."}};
+  for (const auto& box : boxes) {
+    if (boxplot_by_method(ctx, trials, last, box.metric, file + box.suffix, box.label, true)) {
+      ctx.doc.figure(file + box.suffix, std::string(box.label) + " per method, " + last +
+                                            " (all trials, log scale). " + box.look);
+    }
   }
   // Fig. 6's statement: with the experimental protocol's fewer points the two methods deviate
   // more from each other than on the simulated one. Checked per noise level on the STJ position
