@@ -3,6 +3,7 @@ arcid_add_module(fitters
     src/registry.cpp
     src/circle2/moments.cpp
     src/circle2/algebraic_svd.cpp
+    src/circle2/algebraic_moments.cpp
     src/circle2/hyper.cpp
     src/circle2/kasa.cpp
     src/circle2/start.cpp

@@ -3,6 +3,12 @@
 // data's spread.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "arcid/core/status.hpp"
+
 namespace arcid::detail {
 
 // A step shorter than this (relative to ‖p‖) changes the plane by ~1e-12 of the spread, a
@@ -20,6 +26,70 @@ inline constexpr double kCostRounding = 1e-13;
 
 inline bool acceptable_cost(double trial, double current) {
   return trial <= current * (1.0 + kCostRounding);
+}
+
+}  // namespace arcid::detail
+
+namespace arcid::detail {
+
+// The summary of a geometric circle fit (2D or 3D) whose iterate ran away towards, or ended no
+// better than, the best straight line: there is no finite circle to report.
+inline FitSummary runaway_to_line(int iterations) {
+  return fit_failure(FitStatus::degenerate_input,
+                     "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+                     iterations);
+}
+
+// Levenberg–Marquardt damping for the geometric circle fits (lm, chernov-lesort), whose normal
+// matrix JᵀJ/n has O(1) entries in normalized coordinates: after a rejected step λ ×10, after an
+// accepted one λ ×0.04 of the accepted λ (Chernov's schedule).
+class LmDamping {
+ public:
+  // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: it starts at the floor instead.
+  explicit LmDamping(double initial_lambda)
+      : lambda_(initial_lambda > kMinLambda ? initial_lambda : kMinLambda) {}
+
+  // What one trial step at a given λ achieved.
+  enum class Trial {
+    accepted,      // F decreased: the step was taken
+    rejected,      // F did not decrease: try a larger λ
+    unresolvable,  // the step's predicted decrease is below F's rounding: so is every larger λ's
+  };
+
+  // One iteration: `trial(λ)` for λ, 10λ, … up to kMaxLambda until one is accepted. Returns
+  // false when none is: no step decreases F in floating point, the iterate is a minimum to
+  // rounding. Stopping at the first unresolvable trial instead of climbing to kMaxLambda saves
+  // up to ~20 passes over the points at the end of every fit whose gradient test is out of
+  // reach, and changes nothing else: a larger λ only shortens the step further.
+  template <typename TrialStep>
+  bool iterate(TrialStep&& trial) {
+    for (; lambda_ <= kMaxLambda; lambda_ *= 10.0) {
+      const Trial t = trial(lambda_);
+      if (t == Trial::unresolvable) return false;
+      if (t == Trial::accepted) {
+        lambda_ = std::max(lambda_ * 0.04, kMinLambda);
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F.
+  static constexpr double kMaxLambda = 1e16;
+  // λ below ε² of JᵀJ/n's O(1) entries is no damping at all. The floor keeps a long run of
+  // accepted steps (×0.04 each) from underflowing λ to 0, where ×10 would never grow it.
+  static constexpr double kMinLambda = 1e-20;
+  double lambda_;
+};
+
+// Whether a Gauss–Newton-type step δ for F = Σ g_i², with the model F(θ + δ) ≈ F + n(2 Jᵀg/n·δ
+// + δᵀ(JᵀJ/n)δ), predicts a decrease that F's own rounding hides. F is a sum of n squares of
+// residuals g_i = r_i − R, each with an absolute error of a few ulps of the radius scale
+// `scale`: |ΔF| ≲ 4ε(F + 2·scale·Σ|g_i|) ≤ 4ε(F + 2·scale·√(nF)).
+inline bool decrease_unresolvable(double predicted_decrease, double cost, double n, double scale) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  return !(predicted_decrease > 4.0 * kEps * (cost + 2.0 * scale * std::sqrt(n * cost)));
 }
 
 }  // namespace arcid::detail

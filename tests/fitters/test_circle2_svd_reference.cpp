@@ -2,6 +2,9 @@
 // take the SVD of its 4×4 R factor; riemann recomputes its sphere points instead of storing
 // them. Here each is checked against the plain route on the full n-row matrix (JacobiSVD and
 // BDCSVD of Z, the stored sphere points): on random noisy arcs the circles agree to 1e-12 of R.
+// Hyper, Pratt, Taubin and Kåsa first try the one-pass moment route; whichever route ran, the
+// circle must agree with the full-matrix reference, and the tests below say which route runs
+// where (the summary message names it).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -9,11 +12,14 @@
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
+#include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/pratt.hpp"
 #include "arcid/fitters/circle2/riemann.hpp"
 #include "arcid/fitters/circle2/taubin.hpp"
@@ -150,6 +156,110 @@ TEST(Circle2SvdReference, StreamedRFactorAgreesWithFullMatrixSvd) {
     EXPECT_TRUE(agrees(fit_circle_taubin(points), reference_taubin<Bdc>(points), radius));
     EXPECT_TRUE(agrees(fit_circle_riemann(points), reference_riemann(points), radius));
   }
+}
+
+// The summary messages of the two routes.
+constexpr std::string_view kMomentRoute = "closed form (one-pass moments)";
+bool took_svd_route(const Circle2Fit& fit) {
+  return fit.summary.message == "closed form (SVD)" || fit.summary.message == "exact fit (SVD)";
+}
+
+// Kåsa's centre and radius from the full n×3 least-squares problem [2u 2v 1]·(a, b, k) = z.
+Circle2 reference_kasa(const Eigen::Matrix2Xd& p) {
+  const Normalization2 norm = compute_normalization<2>(p);
+  const Eigen::Matrix2Xd q = norm.apply(p);
+  Eigen::MatrixX3d A(q.cols(), 3);
+  A.col(0) = 2.0 * q.row(0).transpose();
+  A.col(1) = 2.0 * q.row(1).transpose();
+  A.col(2).setOnes();
+  const Eigen::VectorXd z = q.colwise().squaredNorm().transpose();
+  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(z);
+  return denormalize({x.head<2>(), std::sqrt(x[2] + x.head<2>().squaredNorm())}, norm);
+}
+
+// Well-posed arcs (span ≥ 60°, σ ≤ 0.1 R, offsets up to 10³ R, points in order): the moment
+// route runs for every method and agrees with the full-matrix SVD to 1e-12 R.
+TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
+  const std::uint64_t seed = test::seed_for("Circle2SvdReference.MomentRoute");
+  boost::random::mt19937_64 engine(seed);
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int sizes[] = {8, 20, 66, 100, 1000, 10000};
+  int moment_route = 0, fits = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = sizes[trial % std::size(sizes)];
+    const double radius = std::pow(10.0, -2.0 + 5.0 * unit(engine));
+    const Circle2 truth{{(unit(engine) - 0.5) * 2e3 * radius, (unit(engine) - 0.5) * 2e3 * radius},
+                        radius};
+    const double span = (60.0 + 300.0 * unit(engine)) * pi / 180.0;
+    const double sigma = radius * std::pow(10.0, -3.0 + 2.0 * unit(engine));  // 1e-3 .. 0.1 R
+    const Eigen::Matrix2Xd points =
+        test::add_noise(test::arc_points(truth, 2.0 * pi * unit(engine), span, n), sigma,
+                        seed + static_cast<std::uint64_t>(trial));
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", n " +
+                 std::to_string(n) + ", span " + std::to_string(span * 180.0 / pi) + "°, σ/R " +
+                 std::to_string(sigma / radius));
+    const Circle2Fit fits_by_method[] = {fit_circle_hyper(points), fit_circle_pratt(points),
+                                         fit_circle_taubin(points), fit_circle_kasa(points)};
+    const Circle2 references[] = {reference_constrained<Jacobi>(points, Constraint::hyper),
+                                  reference_constrained<Jacobi>(points, Constraint::pratt),
+                                  reference_taubin<Jacobi>(points), reference_kasa(points)};
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_TRUE(agrees(fits_by_method[k], references[k], radius)) << "method " << k;
+      moment_route += fits_by_method[k].summary.message == kMomentRoute;
+      ++fits;
+    }
+  }
+  EXPECT_EQ(moment_route, fits);
+}
+
+// Hard cases leave the moment route: short flat arcs, near-exact data on a short arc, and a
+// point order that puts the shift origin far from a tight cluster (big cancellation). The SVD
+// route runs for Hyper, Pratt and Taubin and still agrees with the reference; Kåsa falls back to
+// its two-pass moments (its message is then the plain "closed form").
+TEST(Circle2SvdReference, HardCasesTakeTheAccurateRoute) {
+  const std::uint64_t seed = test::seed_for("Circle2SvdReference.HardCases");
+  const Circle2 truth{{3.0, -2.0}, 1.0};
+  struct Case {
+    const char* what;
+    Eigen::Matrix2Xd points;
+  };
+  Eigen::Matrix2Xd far_origin =
+      test::add_noise(test::arc_points(truth, 0.0, 1e-3, 201), 1e-9, seed);
+  far_origin.col(100) = Eigen::Vector2d(3.0 - 1.0, -2.0);  // the middle point, opposite the arc
+  const Case cases[] = {
+      {"2° arc, σ = 1e-4 R",
+       test::add_noise(test::arc_points(truth, 0.3, 2.0 * pi / 180.0, 50), 1e-4, seed + 1)},
+      {"10° arc, exact", test::arc_points(truth, 1.0, 10.0 * pi / 180.0, 30)},
+      {"origin far from a 0.06° cluster", far_origin},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const Circle2Fit hyper = fit_circle_hyper(c.points), pratt = fit_circle_pratt(c.points),
+                     taubin = fit_circle_taubin(c.points), kasa = fit_circle_kasa(c.points);
+    EXPECT_TRUE(took_svd_route(hyper)) << hyper.summary.message;
+    EXPECT_TRUE(took_svd_route(pratt)) << pratt.summary.message;
+    EXPECT_TRUE(took_svd_route(taubin)) << taubin.summary.message;
+    EXPECT_EQ(kasa.summary.message, "closed form");
+    EXPECT_TRUE(agrees(hyper, reference_constrained<Jacobi>(c.points, Constraint::hyper), 1.0));
+    EXPECT_TRUE(agrees(pratt, reference_constrained<Jacobi>(c.points, Constraint::pratt), 1.0));
+    EXPECT_TRUE(agrees(taubin, reference_taubin<Jacobi>(c.points), 1.0));
+  }
+}
+
+// Inputs the one-pass route cannot judge reach the full prologue, which reports them exactly.
+TEST(Circle2SvdReference, MomentRouteLeavesBadInputToThePrologue) {
+  Eigen::Matrix2Xd points = test::arc_points({{0.0, 0.0}, 1.0}, 0.0, 2.0, 10);
+  points(1, 4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fit_circle_hyper(points).summary.status, FitStatus::non_finite_input);
+  EXPECT_EQ(fit_circle_kasa(points).summary.status, FitStatus::non_finite_input);
+  const Eigen::Matrix2Xd same = Eigen::Matrix2Xd::Constant(2, 5, 7.0);
+  EXPECT_EQ(fit_circle_pratt(same).summary.status, FitStatus::degenerate_input);
+  const Eigen::Matrix2Xd two = test::arc_points({{0.0, 0.0}, 1.0}, 0.0, 2.0, 2);
+  EXPECT_EQ(fit_circle_taubin(two).summary.status, FitStatus::too_few_points);
+  Eigen::Matrix2Xd line(2, 4);
+  line << 0, 1, 2, 3, 0, 1, 2, 3;
+  EXPECT_EQ(fit_circle_hyper(line).summary.status, FitStatus::degenerate_input);
+  EXPECT_EQ(fit_circle_kasa(line).summary.status, FitStatus::degenerate_input);
 }
 
 }  // namespace

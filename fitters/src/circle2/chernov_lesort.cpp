@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../iteration.hpp"
 #include "geometric.hpp"
 #include "run_fit.hpp"
 #include "start.hpp"
@@ -79,14 +80,6 @@ DistancePass distance_pass(Points2 points, const Normalization2& normalization,
   return pass;
 }
 
-// λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F
-// in floating point: the iterate is a minimum to rounding (as in lm).
-constexpr double kMaxLambda = 1e16;
-// λ below ε² of JᵀJ/n's O(1) entries is no damping at all in floating point. The floor keeps a
-// run of accepted steps (×0.004 each) from underflowing λ to 0, where the ×10 retries after a
-// rejected step would never end.
-constexpr double kMinLambda = 1e-20;
-
 enum class Stop { gradient, no_descent, iteration_cap };
 
 // Levenberg–Marquardt on (A, D, ϑ) from q until the shared gradient rule holds, no step lowers F,
@@ -101,27 +94,31 @@ Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& 
     const detail::GeometricPass g = detail::geometric_pass(p, norm, abR);
     return detail::gradient_converged(g.jtg, abR[2], options.gradient_tolerance);
   };
-  // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: start at the floor instead.
-  double lambda = options.initial_lambda > kMinLambda ? options.initial_lambda : kMinLambda;
+  detail::LmDamping damping(options.initial_lambda);
+  const double n = static_cast<double>(p.cols());
+  using Trial = detail::LmDamping::Trial;
+  const auto trial_step = [&](double lambda) {
+    Eigen::Matrix3d M = pass.jtj;
+    M.diagonal().array() += lambda;
+    const Eigen::Vector3d step = M.llt().solve(-pass.jtd);
+    const AlgebraicCircle trial{q.A + step[0], q.D + step[1], q.angle + step[2]};
+    if (!trial.admissible()) return Trial::rejected;
+    const DistancePass trial_pass = distance_pass(p, norm, trial);
+    if (trial_pass.cost < pass.cost) {
+      q = trial;
+      pass = trial_pass;
+      return Trial::accepted;
+    }
+    // d_i = 2P_i/(1 + Q_i) carries a few ulps of P's largest term, ~max(1, |D|).
+    const double predicted = -n * (2.0 * pass.jtd.dot(step) + step.dot(pass.jtj * step));
+    return detail::decrease_unresolvable(predicted, pass.cost, n, std::max(1.0, std::abs(q.D)))
+               ? Trial::unresolvable
+               : Trial::rejected;
+  };
   while (!converged()) {
     if (iterations >= options.max_iterations) return Stop::iteration_cap;
     ++iterations;
-    bool accepted = false;
-    for (; lambda <= kMaxLambda && !accepted; lambda *= 10.0) {
-      Eigen::Matrix3d M = pass.jtj;
-      M.diagonal().array() += lambda;
-      const Eigen::Vector3d step = M.llt().solve(-pass.jtd);
-      const AlgebraicCircle trial{q.A + step[0], q.D + step[1], q.angle + step[2]};
-      if (!trial.admissible()) continue;
-      const DistancePass trial_pass = distance_pass(p, norm, trial);
-      if (trial_pass.cost < pass.cost) {
-        q = trial;
-        pass = trial_pass;
-        accepted = true;
-      }
-    }
-    if (!accepted) return Stop::no_descent;
-    lambda = std::max(lambda * 0.004, kMinLambda);  // undo the loop's last ×10, then ×0.04
+    if (!damping.iterate(trial_step)) return Stop::no_descent;
   }
   return Stop::gradient;
 }

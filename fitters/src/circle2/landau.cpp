@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../iteration.hpp"
 #include "geometric.hpp"
 #include "run_fit.hpp"
 #include "start.hpp"
@@ -96,10 +97,7 @@ Circle2Fit fit_circle_landau(Points2 points, const LandauOptions& options) {
       if (runaway(x)) break;
     }
     if (runaway(x) || detail::no_better_than_line(p, norm, x.cost)) {
-      fit.summary = fit_failure(
-          FitStatus::degenerate_input,
-          "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-          iterations());
+      fit.summary = detail::runaway_to_line(iterations());
       return fit;
     }
     fit.circle = {x.center, x.radius};

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 
+#include "../iteration.hpp"
 #include "geometric.hpp"
 #include "run_fit.hpp"
 #include "start.hpp"
@@ -15,54 +16,46 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
     if (!fit.summary.output_written) return fit;
     Eigen::Vector3d theta(fit.circle.center.x(), fit.circle.center.y(), fit.circle.radius);
     detail::GeometricPass pass = detail::geometric_pass(p, norm, theta);
-    // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F
-    // in floating point: the iterate is a minimum to rounding.
-    constexpr double kMaxLambda = 1e16;
-    // λ below ε² of JᵀJ/n's O(1) entries is no damping at all in floating point. The floor keeps
-    // a long run of accepted steps (×0.004 each: 0.01·0.004^134 underflows) from reaching λ = 0,
-    // where the ×10 retries after a rejected step would never end.
-    constexpr double kMinLambda = 1e-20;
-    // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: start at the floor instead.
-    double lambda = options.initial_lambda > kMinLambda ? options.initial_lambda : kMinLambda;
+    const double n = static_cast<double>(p.cols());
+    detail::LmDamping damping(options.initial_lambda);
     int iterations = 0;
     const auto result = [&](std::string_view message, FitStatus status) {
       if (detail::no_better_than_line(p, norm, pass.cost)) {
-        fit.summary = fit_failure(
-            FitStatus::degenerate_input,
-            "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-            iterations);
+        fit.summary = detail::runaway_to_line(iterations);
         return fit;
       }
       fit.circle = {theta.head<2>(), theta[2]};
       fit.summary = fit_success(message, iterations, pass.cost, status);
       return fit;
     };
+    using Trial = detail::LmDamping::Trial;
+    const auto trial_step = [&](double lambda) {
+      Eigen::Matrix3d A = pass.jtj;
+      A.diagonal().array() += lambda;
+      const Eigen::Vector3d step = A.llt().solve(-pass.jtg);
+      const Eigen::Vector3d trial = theta + step;
+      if (!(trial[2] > 0.0)) return Trial::rejected;
+      const detail::GeometricPass trial_pass = detail::geometric_pass(p, norm, trial);
+      if (trial_pass.cost < pass.cost) {
+        theta = trial;
+        pass = trial_pass;
+        return Trial::accepted;
+      }
+      const double predicted = -n * (2.0 * pass.jtg.dot(step) + step.dot(pass.jtj * step));
+      return detail::decrease_unresolvable(predicted, pass.cost, n, std::max(1.0, theta[2]))
+                 ? Trial::unresolvable
+                 : Trial::rejected;
+    };
     while (!detail::gradient_converged(pass.jtg, theta[2], options.gradient_tolerance)) {
       if (iterations == options.max_iterations) {
         return result("iteration cap reached", FitStatus::max_iterations);
       }
       ++iterations;
-      bool accepted = false;
-      for (; lambda <= kMaxLambda && !accepted; lambda *= 10.0) {
-        Eigen::Matrix3d A = pass.jtj;
-        A.diagonal().array() += lambda;
-        const Eigen::Vector3d trial = theta + A.llt().solve(-pass.jtg);
-        if (!(trial[2] > 0.0)) continue;
-        const detail::GeometricPass trial_pass = detail::geometric_pass(p, norm, trial);
-        if (trial_pass.cost < pass.cost) {
-          theta = trial;
-          pass = trial_pass;
-          accepted = true;
-        }
-      }
-      if (!accepted)
+      if (!damping.iterate(trial_step)) {
         return result("converged (no step decreases F in floating point)", FitStatus::ok);
-      lambda = std::max(lambda * 0.004, kMinLambda);  // undo the loop's last ×10, then ×0.04
+      }
       if (detail::runaway_circle(theta)) {
-        fit.summary = fit_failure(
-            FitStatus::degenerate_input,
-            "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-            iterations);
+        fit.summary = detail::runaway_to_line(iterations);
         return fit;
       }
     }

@@ -34,25 +34,10 @@ inline bool plausible_normalized_circle(const Circle2& c) {
          c.radius <= kMaxNormalizedRadius && c.center.norm() <= 2.0 * kMaxNormalizedRadius;
 }
 
-// Kernel: Circle2Fit kernel(Points2 points, const Normalization2& normalization), returning the
-// circle in normalized coordinates. Kernels read the raw points through the normalization so no
-// normalized copy is needed unless the method wants one.
-template <typename Kernel>
-Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& kernel) {
+// The shared epilogue: a kernel's normalized-coordinate result is checked for plausibility and
+// mapped back to the input frame.
+inline Circle2Fit finish_circle2_fit(const Circle2Fit& fit, const Normalization2& norm) {
   Circle2Fit out;
-  // One pass for the count, finiteness, normalization and coincidence checks: for the cheapest
-  // fits (Kasa, Thomas) a separate pass per check costs as much as the fit itself.
-  const PointScan<2> scan = scan_points<2>(points);
-  if (auto bad = check_points(points.cols(), scan.all_finite, min_points)) {
-    out.summary = *bad;
-    return out;
-  }
-  const Normalization2& norm = scan.normalization;
-  if (points_coincide(norm.scale, scan.max_abs_coordinate)) {
-    out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
-    return out;
-  }
-  Circle2Fit fit = kernel(points, norm);
   if (!fit.summary.output_written) {
     out.summary = fit.summary;
     return out;
@@ -71,6 +56,27 @@ Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& ker
     out.circle = Circle2{};
   }
   return out;
+}
+
+// Kernel: Circle2Fit kernel(Points2 points, const Normalization2& normalization), returning the
+// circle in normalized coordinates. Kernels read the raw points through the normalization so no
+// normalized copy is needed unless the method wants one.
+template <typename Kernel>
+Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& kernel) {
+  Circle2Fit out;
+  // One pass for the count, finiteness, normalization and coincidence checks: for the cheapest
+  // fits (Kasa, Thomas) a separate pass per check costs as much as the fit itself.
+  const PointScan<2> scan = scan_points<2>(points);
+  if (auto bad = check_points(points.cols(), scan.all_finite, min_points)) {
+    out.summary = *bad;
+    return out;
+  }
+  const Normalization2& norm = scan.normalization;
+  if (points_coincide(norm.scale, scan.max_abs_coordinate)) {
+    out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
+    return out;
+  }
+  return finish_circle2_fit(kernel(points, norm), norm);
 }
 
 // The algebraic circle A·z + B·u + C·v + D = 0 (METHODS.md §1) as a circle; NaN radius when

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algebraic_moments.hpp"
 #include "run_fit.hpp"
 
 namespace arcid {
@@ -63,8 +64,15 @@ Circle2Fit thomas_chan(Points2 p, const Eigen::Vector2d& origin, double scale) {
 }  // namespace
 
 Circle2Fit fit_circle_thomas(Points2 points, const ThomasOptions& options) {
+  if (!options.raw_power_sums) {
+    // The centred power sums are Kåsa's moments, and Cramer's rule on them Kåsa's solve: the
+    // one-pass moment route when it is well conditioned, the centred two-pass sums otherwise.
+    return detail::run_algebraic_fit(points, 3, detail::kKasaConstraint,
+                                     [](Points2 p, const Normalization2& norm) {
+                                       return thomas_chan(p, norm.centroid, norm.scale);
+                                     });
+  }
   return detail::run_circle2_fit(points, 3, [&](Points2 p, const Normalization2& norm) {
-    if (!options.raw_power_sums) return thomas_chan(p, norm.centroid, norm.scale);
     // Deliberately bypass the normalization: sums of the user's own coordinates. The circle is
     // then mapped into run_circle2_fit's normalized frame only so that its plausibility check
     // and denormalization apply; that round trip costs ~ε·offset, far below the raw sums' loss.

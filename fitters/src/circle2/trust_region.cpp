@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../iteration.hpp"
 #include "geometric.hpp"
 #include "run_fit.hpp"
 #include "start.hpp"
@@ -83,10 +84,7 @@ Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& opt
     }
     const double cost = 2.0 * summary.final_cost;  // Ceres' cost is ½Σr²
     if (detail::runaway_circle(abR) || detail::no_better_than_line(p, norm, cost)) {
-      fit.summary = fit_failure(
-          FitStatus::degenerate_input,
-          "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-          iterations);
+      fit.summary = detail::runaway_to_line(iterations);
       return fit;
     }
     fit.circle = {abR.head<2>(), abR[2]};

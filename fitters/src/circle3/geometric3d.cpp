@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../iteration.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "arcid/fitters/circle3/projected.hpp"
 #include "run_circle3_fit.hpp"
@@ -145,10 +146,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& opt
           return fit;
         }
         if (line_like(best)) {
-          fit.summary = fit_failure(
-              FitStatus::degenerate_input,
-              "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-              iterations);
+          fit.summary = detail::runaway_to_line(iterations);
           return fit;
         }
         const Eigen::Vector3d n = best.n.normalized();
