@@ -4,3 +4,7 @@ add_executable(arcid-bench arcid_bench.cpp)
 target_link_libraries(arcid-bench PRIVATE arcid::fitters arcid::generators arcid::experiments
                       benchmark::benchmark nlohmann_json::nlohmann_json)
 arcid_set_warnings(arcid-bench)
+# The summary states the flags it ran with (the portable release build or the native preset).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _arcid_build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_arcid_build_type}}" _arcid_bench_flags)
+target_compile_definitions(arcid-bench PRIVATE ARCID_BENCH_CXX_FLAGS="${_arcid_bench_flags}")

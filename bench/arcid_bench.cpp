@@ -33,6 +33,7 @@
 #include <numbers>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arcid/core/lines.hpp"
@@ -49,6 +50,9 @@ namespace {
 using namespace arcid;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// The compiler flags of this build (CMAKE_CXX_FLAGS and the build type's), e.g. -march=native
+// for the native preset.
+constexpr const char* kCxxFlags = ARCID_BENCH_CXX_FLAGS;
 
 struct Scenario2 {
   const char* name;
@@ -63,6 +67,9 @@ constexpr int kMaxIterativeSize = 10000;
 // Default --benchmark_min_time (seconds) unless the caller gives one: 300+ benchmarks at the
 // library default of 0.5 s would take well over the 5-minute budget of the default run.
 constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
+// The summary message of an algebraic fit that took the one-pass moment route (hyper, pratt,
+// taubin, kasa); any other message means the conditioning test sent it to the accurate path.
+constexpr std::string_view kMomentRouteMessage = "closed form (one-pass moments)";
 
 gen::Arc2Trial make_input(const Scenario2& s, int n) {
   gen::Arc2Spec spec;
@@ -110,6 +117,7 @@ void register_circle2() {
           }
           state.counters["center_error"] = (fit.circle.center - input.truth.center).norm();
           state.counters["iterations"] = fit.summary.iterations;
+          state.counters["moment_route"] = fit.summary.message == kMomentRouteMessage;
           state.SetItemsProcessed(state.iterations() * n);
         });
       }
@@ -320,6 +328,44 @@ std::vector<IterationRow> geometric_iterations() {
   return rows;
 }
 
+// How often the algebraic fits take the one-pass moment route on the benchmark's scenarios, over
+// seeded trials of each (scenario, N): the rest fell back to the accurate (SVD or two-pass) path.
+struct RouteRow {
+  std::string method;
+  std::string scenario;
+  int n;
+  int trials;
+  int moment_route;
+};
+
+std::vector<RouteRow> moment_routes() {
+  std::vector<RouteRow> rows;
+  for (const Circle2Method& m : circle2_methods()) {
+    if (m.family != MethodFamily::algebraic) continue;
+    for (const Scenario2& s : kScenarios2) {
+      for (const int n : kSizes) {
+        if (n < m.min_points || n > 10000) continue;
+        const int trials = n <= 1000 ? kIterationTrials : 21;
+        RouteRow row{std::string(m.name), s.name, n, trials, 0};
+        for (int t = 0; t < trials; ++t) {
+          gen::Arc2Spec spec;
+          const double span = s.span_deg == 360.0 ? 360.0 * (n - 1) / n : s.span_deg;
+          spec.start = -0.5 * span * kDeg;
+          spec.span = span * kDeg;
+          spec.n = n;
+          gen::Engine engine =
+              gen::trial_engine(11, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(t));
+          const gen::Arc2Trial input =
+              gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(s.sigma), engine);
+          row.moment_route += m.fit(input.points).summary.message == kMomentRouteMessage;
+        }
+        rows.push_back(row);
+      }
+    }
+  }
+  return rows;
+}
+
 struct McRate {
   double fits_per_second;      // wall clock
   double fits_per_cpu_second;  // process CPU time, all threads together
@@ -361,18 +407,17 @@ struct SummaryRow {
   std::string benchmark;
   double ns;
   double ns_per_point;  // NaN without a point count
-  double ratio;         // to moments/<N>; NaN for benchmarks that are not 2D circle fits
+  double ratio;         // to moments/<N>; NaN for benchmarks without a point count
 };
 
-// The last name component is N for every sized benchmark; only the 2D circle fits (and the
-// kernel itself) are related to the 2D moments kernel.
+// The last name component is N for every sized benchmark; each is related to the 2D moments
+// kernel at the same N (for plane and 3D circle fits, the same number of points in space).
 std::vector<SummaryRow> summary_rows(const std::map<std::string, double>& ns) {
   std::vector<SummaryRow> rows;
   for (const auto& [name, t] : ns) {
     const std::string n = name.substr(name.rfind('/') + 1);
     const bool sized = !n.empty() && n.find_first_not_of("0123456789") == std::string::npos;
-    const bool circle2 = name.rfind("circle2/", 0) == 0 || name.rfind("moments/", 0) == 0;
-    const auto ref = sized && circle2 ? ns.find("moments/" + n) : ns.end();
+    const auto ref = sized ? ns.find("moments/" + n) : ns.end();
     rows.push_back({name, t, sized ? t / std::stod(n) : std::nan(""),
                     ref == ns.end() ? std::nan("") : t / ref->second});
   }
@@ -380,8 +425,11 @@ std::vector<SummaryRow> summary_rows(const std::map<std::string, double>& ns) {
 }
 
 std::string markdown(const std::vector<SummaryRow>& rows, const std::map<std::string, McRate>& mc,
-                     const std::vector<IterationRow>& iterations) {
+                     const std::vector<IterationRow>& iterations,
+                     const std::vector<RouteRow>& routes) {
   std::string out =
+      "Build: " + std::string(exp::build_type()) + ", C++ flags `" + kCxxFlags + "`\n\n";
+  out +=
       "| benchmark | CPU time per fit (ns) | ns per point | × moments kernel "
       "|\n|---|---|---|---|\n";
   char line[320];
@@ -410,6 +458,14 @@ std::string markdown(const std::vector<SummaryRow>& rows, const std::map<std::st
   for (const IterationRow& r : iterations) {
     std::snprintf(line, sizeof line, "| %s | %d | %d | %d |\n", r.method.c_str(), r.n, r.median,
                   r.max);
+    out += line;
+  }
+  out +=
+      "\n| algebraic fit | scenario | N | trials | one-pass moment route | fell back |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const RouteRow& r : routes) {
+    std::snprintf(line, sizeof line, "| %s | %s | %d | %d | %d | %d |\n", r.method.c_str(),
+                  r.scenario.c_str(), r.n, r.trials, r.moment_route, r.trials - r.moment_route);
     out += line;
   }
   return out;
@@ -455,6 +511,7 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
       {"threads", 1},
       {"git_revision", exp::git_revision()},
       {"build_type", exp::build_type()},
+      {"cxx_flags", kCxxFlags},
       {"wall_time_s", wall_s},
       {"command", command},
       {"load_average_before", load_before},
@@ -500,7 +557,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const std::vector<SummaryRow> rows = summary_rows(reporter.ns());
   const std::vector<IterationRow> iterations = geometric_iterations();
-  const std::string table = markdown(rows, reporter.mc(), iterations);
+  const std::string table = markdown(rows, reporter.mc(), iterations, moment_routes());
   std::fputs(table.c_str(), stdout);
   if (!summary_path.empty()) std::ofstream(summary_path) << table;
   if (!report_dir.empty()) {
