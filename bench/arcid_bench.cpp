@@ -71,14 +71,17 @@ constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
 // taubin, kasa); any other message means the conditioning test sent it to the accurate path.
 constexpr std::string_view kMomentRouteMessage = "closed form (one-pass moments)";
 
-gen::Arc2Trial make_input(const Scenario2& s, int n) {
+// The scenario's arc with N points; trial t of the seed's stream (the benchmarks use trial 0 of
+// seed 2026, the summary's statistics other seeds).
+gen::Arc2Trial make_input(const Scenario2& s, int n, std::uint64_t seed = 2026,
+                          std::uint64_t trial = 0) {
   gen::Arc2Spec spec;
   spec.circle = Circle2{{0.0, 0.0}, 1.0};
   const double span = s.span_deg == 360.0 ? 360.0 * (n - 1) / n : s.span_deg;
   spec.start = -0.5 * span * kDeg;
   spec.span = span * kDeg;
   spec.n = n;
-  gen::Engine engine = gen::trial_engine(2026, static_cast<std::uint64_t>(n), 0);
+  gen::Engine engine = gen::trial_engine(seed, static_cast<std::uint64_t>(n), trial);
   return gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(s.sigma), engine);
 }
 
@@ -308,14 +311,8 @@ std::vector<IterationRow> geometric_iterations() {
     for (const int n : {20, 100, 1000}) {
       std::vector<int> iterations;
       for (int t = 0; t < kIterationTrials; ++t) {
-        gen::Arc2Spec spec;
-        spec.start = -30.0 * kDeg;
-        spec.span = 60.0 * kDeg;
-        spec.n = n;
-        gen::Engine engine =
-            gen::trial_engine(7, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(t));
         const gen::Arc2Trial input =
-            gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(0.06), engine);
+            make_input(kScenarios2[0], n, 7, static_cast<std::uint64_t>(t));  // arc60
         const Circle2Fit fit = m.fit(input.points);
         if (fit.summary.ok()) iterations.push_back(fit.summary.iterations);
       }
@@ -348,15 +345,7 @@ std::vector<RouteRow> moment_routes() {
         const int trials = n <= 1000 ? kIterationTrials : 21;
         RouteRow row{std::string(m.name), s.name, n, trials, 0};
         for (int t = 0; t < trials; ++t) {
-          gen::Arc2Spec spec;
-          const double span = s.span_deg == 360.0 ? 360.0 * (n - 1) / n : s.span_deg;
-          spec.start = -0.5 * span * kDeg;
-          spec.span = span * kDeg;
-          spec.n = n;
-          gen::Engine engine =
-              gen::trial_engine(11, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(t));
-          const gen::Arc2Trial input =
-              gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(s.sigma), engine);
+          const gen::Arc2Trial input = make_input(s, n, 11, static_cast<std::uint64_t>(t));
           row.moment_route += m.fit(input.points).summary.message == kMomentRouteMessage;
         }
         rows.push_back(row);

@@ -53,7 +53,7 @@ class LmDamping {
   enum class Trial {
     accepted,      // F decreased: the step was taken
     rejected,      // F did not decrease: try a larger λ
-    unresolvable,  // the step's predicted decrease is below F's rounding: so is every larger λ's
+    unresolvable,  // F cannot judge the step, nor the gradient accept it: no larger λ helps
   };
 
   // One iteration: `trial(λ)` for λ, 10λ, … up to kMaxLambda until one is accepted. Returns
@@ -83,13 +83,29 @@ class LmDamping {
   double lambda_;
 };
 
-// Whether a Gauss–Newton-type step δ for F = Σ g_i², with the model F(θ + δ) ≈ F + n(2 Jᵀg/n·δ
-// + δᵀ(JᵀJ/n)δ), predicts a decrease that F's own rounding hides. F is a sum of n squares of
-// residuals g_i = r_i − R, each with an absolute error of a few ulps of the radius scale
-// `scale`: |ΔF| ≲ 4ε(F + 2·scale·Σ|g_i|) ≤ 4ε(F + 2·scale·√(nF)).
-inline bool decrease_unresolvable(double predicted_decrease, double cost, double n, double scale) {
-  constexpr double kEps = std::numeric_limits<double>::epsilon();
-  return !(predicted_decrease > 4.0 * kEps * (cost + 2.0 * scale * std::sqrt(n * cost)));
+// The smallest change of F = Σ g_i² (n terms) that comparing two values of F can resolve: the
+// rounding of the two sums, whose partial sums differ and round apart like a random walk
+// (~ε·√n·F), plus the independent rounding of each residual g_i (a few ulps of the radius scale
+// `scale`; ~ε·scale·√F), with a margin of 2.
+inline double cost_difference_rounding(double cost, double n, double scale) {
+  return 2.0 * std::numeric_limits<double>::epsilon() *
+         (std::sqrt(n) * cost + scale * std::sqrt(cost));
+}
+
+// Acceptance of a trial step of the geometric LM fits. F decreased: accepted. Otherwise, when
+// the step's predicted decrease (from the model F + n(2∇·δ + δᵀ(JᵀJ/n)δ)) is below
+// cost_difference_rounding, F cannot judge the step: it is accepted when F did not rise beyond
+// that rounding and the gradient, which has no such cancellation, shrank; if not, no step can
+// decrease F at this rounding level (unresolvable). A resolvable rejected step means a larger λ.
+inline LmDamping::Trial judge_lm_trial(double trial_cost, double cost, double predicted_decrease,
+                                       double trial_gradient, double gradient, double n,
+                                       double scale) {
+  if (trial_cost < cost) return LmDamping::Trial::accepted;
+  const double rounding = cost_difference_rounding(cost, n, scale);
+  if (predicted_decrease > rounding) return LmDamping::Trial::rejected;
+  return trial_cost <= cost + rounding && trial_gradient < gradient
+             ? LmDamping::Trial::accepted
+             : LmDamping::Trial::unresolvable;
 }
 
 }  // namespace arcid::detail

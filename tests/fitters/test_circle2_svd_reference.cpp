@@ -125,25 +125,41 @@ using Jacobi = Eigen::JacobiSVD<Matrix>;
 template <typename Matrix>
 using Bdc = Eigen::BDCSVD<Matrix>;
 
+// A random noisy arc: R in 1e-2..1e3, centre within 10³ R of the origin, span from
+// `min_span_deg` to 360°, σ/R = 10^(log_sigma_low + log_sigma_range·U), n points in order.
+struct RandomArc {
+  Eigen::Matrix2Xd points;
+  double radius;
+  std::string what;  // for the trace
+};
+RandomArc random_arc(boost::random::mt19937_64& engine, int n, double min_span_deg,
+                     double log_sigma_low, double log_sigma_range, std::uint64_t noise_seed) {
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double radius = std::pow(10.0, -2.0 + 5.0 * unit(engine));
+  const Circle2 truth{{(unit(engine) - 0.5) * 2e3 * radius, (unit(engine) - 0.5) * 2e3 * radius},
+                      radius};
+  const double span = (min_span_deg + (360.0 - min_span_deg) * unit(engine)) * pi / 180.0;
+  const double sigma = radius * std::pow(10.0, log_sigma_low + log_sigma_range * unit(engine));
+  RandomArc arc{
+      test::add_noise(test::arc_points(truth, 2.0 * pi * unit(engine), span, n), sigma, noise_seed),
+      radius, ""};
+  arc.what = "n " + std::to_string(n) + ", span " + std::to_string(span * 180.0 / pi) + "°, σ/R " +
+             std::to_string(sigma / radius);
+  return arc;
+}
+
 TEST(Circle2SvdReference, StreamedRFactorAgreesWithFullMatrixSvd) {
   const std::uint64_t seed = test::seed_for("Circle2SvdReference.StreamedRFactor");
   boost::random::mt19937_64 engine(seed);
-  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
   // Sizes around the 64-row block boundary and several blocks.
   const int sizes[] = {3, 4, 7, 20, 63, 64, 65, 129, 1000, 4000};
   for (int trial = 0; trial < 60; ++trial) {
-    const int n = sizes[trial % std::size(sizes)];
-    const double radius = std::pow(10.0, -2.0 + 5.0 * unit(engine));  // 1e-2 .. 1e3
-    const Circle2 truth{{(unit(engine) - 0.5) * 2e3 * radius, (unit(engine) - 0.5) * 2e3 * radius},
-                        radius};
-    const double span = (45.0 + 315.0 * unit(engine)) * pi / 180.0;
-    const double sigma = radius * std::pow(10.0, -4.0 + 3.0 * unit(engine));  // 1e-4 .. 0.1 R
-    const Eigen::Matrix2Xd points =
-        test::add_noise(test::arc_points(truth, 2.0 * pi * unit(engine), span, n), sigma,
-                        seed + static_cast<std::uint64_t>(trial));
-    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", n " +
-                 std::to_string(n) + ", span " + std::to_string(span * 180.0 / pi) + "°, σ/R " +
-                 std::to_string(sigma / radius));
+    const RandomArc arc = random_arc(engine, sizes[trial % std::size(sizes)], 45.0, -4.0, 3.0,
+                                     seed + static_cast<std::uint64_t>(trial));
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", " +
+                 arc.what);
+    const Eigen::Matrix2Xd& points = arc.points;
+    const double radius = arc.radius;
     EXPECT_TRUE(agrees(fit_circle_hyper(points),
                        reference_constrained<Jacobi>(points, Constraint::hyper), radius));
     EXPECT_TRUE(agrees(fit_circle_hyper(points),
@@ -182,22 +198,15 @@ Circle2 reference_kasa(const Eigen::Matrix2Xd& p) {
 TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
   const std::uint64_t seed = test::seed_for("Circle2SvdReference.MomentRoute");
   boost::random::mt19937_64 engine(seed);
-  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
   const int sizes[] = {8, 20, 66, 100, 1000, 10000};
   int moment_route = 0, fits = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const int n = sizes[trial % std::size(sizes)];
-    const double radius = std::pow(10.0, -2.0 + 5.0 * unit(engine));
-    const Circle2 truth{{(unit(engine) - 0.5) * 2e3 * radius, (unit(engine) - 0.5) * 2e3 * radius},
-                        radius};
-    const double span = (60.0 + 300.0 * unit(engine)) * pi / 180.0;
-    const double sigma = radius * std::pow(10.0, -3.0 + 2.0 * unit(engine));  // 1e-3 .. 0.1 R
-    const Eigen::Matrix2Xd points =
-        test::add_noise(test::arc_points(truth, 2.0 * pi * unit(engine), span, n), sigma,
-                        seed + static_cast<std::uint64_t>(trial));
-    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", n " +
-                 std::to_string(n) + ", span " + std::to_string(span * 180.0 / pi) + "°, σ/R " +
-                 std::to_string(sigma / radius));
+    const RandomArc arc = random_arc(engine, sizes[trial % std::size(sizes)], 60.0, -3.0, 2.0,
+                                     seed + static_cast<std::uint64_t>(trial));
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial) + ", " +
+                 arc.what);
+    const Eigen::Matrix2Xd& points = arc.points;
+    const double radius = arc.radius;
     const Circle2Fit fits_by_method[] = {fit_circle_hyper(points), fit_circle_pratt(points),
                                          fit_circle_taubin(points), fit_circle_kasa(points)};
     const Circle2 references[] = {reference_constrained<Jacobi>(points, Constraint::hyper),

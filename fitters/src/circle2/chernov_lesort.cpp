@@ -104,16 +104,16 @@ Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& 
     const AlgebraicCircle trial{q.A + step[0], q.D + step[1], q.angle + step[2]};
     if (!trial.admissible()) return Trial::rejected;
     const DistancePass trial_pass = distance_pass(p, norm, trial);
-    if (trial_pass.cost < pass.cost) {
-      q = trial;
-      pass = trial_pass;
-      return Trial::accepted;
-    }
     // d_i = 2P_i/(1 + Q_i) carries a few ulps of P's largest term, ~max(1, |D|).
     const double predicted = -n * (2.0 * pass.jtd.dot(step) + step.dot(pass.jtj * step));
-    return detail::decrease_unresolvable(predicted, pass.cost, n, std::max(1.0, std::abs(q.D)))
-               ? Trial::unresolvable
-               : Trial::rejected;
+    const Trial verdict = detail::judge_lm_trial(
+        trial_pass.cost, pass.cost, predicted, trial_pass.jtd.cwiseAbs().maxCoeff(),
+        pass.jtd.cwiseAbs().maxCoeff(), n, std::max(1.0, std::abs(q.D)));
+    if (verdict == Trial::accepted) {
+      q = trial;
+      pass = trial_pass;
+    }
+    return verdict;
   };
   while (!converged()) {
     if (iterations >= options.max_iterations) return Stop::iteration_cap;

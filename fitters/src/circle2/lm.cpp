@@ -36,15 +36,15 @@ Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
       const Eigen::Vector3d trial = theta + step;
       if (!(trial[2] > 0.0)) return Trial::rejected;
       const detail::GeometricPass trial_pass = detail::geometric_pass(p, norm, trial);
-      if (trial_pass.cost < pass.cost) {
+      const double predicted = -n * (2.0 * pass.jtg.dot(step) + step.dot(pass.jtj * step));
+      const Trial verdict = detail::judge_lm_trial(
+          trial_pass.cost, pass.cost, predicted, trial_pass.jtg.cwiseAbs().maxCoeff(),
+          pass.jtg.cwiseAbs().maxCoeff(), n, std::max(1.0, theta[2]));
+      if (verdict == Trial::accepted) {
         theta = trial;
         pass = trial_pass;
-        return Trial::accepted;
       }
-      const double predicted = -n * (2.0 * pass.jtg.dot(step) + step.dot(pass.jtj * step));
-      return detail::decrease_unresolvable(predicted, pass.cost, n, std::max(1.0, theta[2]))
-                 ? Trial::unresolvable
-                 : Trial::rejected;
+      return verdict;
     };
     while (!detail::gradient_converged(pass.jtg, theta[2], options.gradient_tolerance)) {
       if (iterations == options.max_iterations) {

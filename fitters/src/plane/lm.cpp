@@ -28,17 +28,12 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
   return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
     const double q_max = q.cwiseAbs().maxCoeff();
-    Eigen::Vector4d p = detail::three_point_plane(q);
-    Eigen::VectorXd d = detail::plane_distances(q, p);
-    double cost = d.squaredNorm();
+    auto [p, d, cost, converged] = detail::start_plane_iteration(q);
     double lambda = kInitialLambda;
     int iterations = 0;
-    bool converged = cost <= detail::kPlaneExactCost;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
-      const Eigen::MatrixXd J = plane_jacobian(q, p);
-      const Eigen::VectorXd h =
-          options.column_scaling ? column_scales(J) : Eigen::VectorXd::Ones(4);
+      const auto [J, h] = detail::scaled_plane_jacobian(q, p, options.column_scaling);
       const Eigen::MatrixXd Js = J * h.asDiagonal();
       // Optimality: the residual is orthogonal to the Jacobian's range (cosine test, free of
       // units), up to the rounding of d itself (floor). A small *step* is no test here: a large

@@ -1,5 +1,6 @@
 #include <Eigen/Geometry>
 
+#include "../iteration.hpp"
 #include "run_plane_fit.hpp"
 
 namespace arcid::detail {
@@ -21,6 +22,23 @@ Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points) {
 Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd) {
   return ((abcd.head<3>().transpose() * points).array() + abcd[3]).matrix().transpose() /
          abcd.head<3>().norm();
+}
+
+PlaneIterate start_plane_iteration(const Eigen::Matrix3Xd& points) {
+  PlaneIterate it;
+  it.abcd = three_point_plane(points);
+  it.distances = plane_distances(points, it.abcd);
+  it.cost = it.distances.squaredNorm();
+  it.converged = it.cost <= kPlaneExactCost;
+  return it;
+}
+
+ScaledPlaneJacobian scaled_plane_jacobian(const Eigen::Matrix3Xd& points,
+                                          const Eigen::Vector4d& abcd, bool column_scaling) {
+  ScaledPlaneJacobian s;
+  s.J = plane_jacobian(points, abcd);
+  s.h = column_scaling ? column_scales(s.J) : Eigen::VectorXd::Ones(4);
+  return s;
 }
 
 PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,

@@ -40,6 +40,25 @@ Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points);
 // The distances d_i of eq. 10 for (A, B, C, D) (any scale).
 Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd);
 
+// The state both iterative plane kernels (lm, tsvd-gn) start from: the three-point plane, its
+// distances and cost, and whether that plane already interpolates the points.
+struct PlaneIterate {
+  Eigen::Vector4d abcd;
+  Eigen::VectorXd distances;
+  double cost = 0;
+  bool converged = false;
+};
+PlaneIterate start_plane_iteration(const Eigen::Matrix3Xd& points);
+
+// The Jacobian of the distances at `abcd` and its column scales h (all 1 without scaling): the
+// iterations work with J·diag(h) and map their steps back through h.
+struct ScaledPlaneJacobian {
+  Eigen::MatrixXd J;  // unscaled
+  Eigen::VectorXd h;
+};
+ScaledPlaneJacobian scaled_plane_jacobian(const Eigen::Matrix3Xd& points,
+                                          const Eigen::Vector4d& abcd, bool column_scaling);
+
 // The result of an iterative plane kernel at its last iterate `abcd`: the rank of the
 // identification Jacobian there (analysed with `jacobian`), and ok with `converged_message`, or
 // max_iterations when it did not converge.

@@ -19,16 +19,11 @@ constexpr int kMaxHalvings = 20;
 PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
   return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
-    Eigen::Vector4d p = detail::three_point_plane(q);
-    Eigen::VectorXd d = detail::plane_distances(q, p);
-    double cost = d.squaredNorm();
+    auto [p, d, cost, converged] = detail::start_plane_iteration(q);
     int iterations = 0;
-    bool converged = cost <= detail::kPlaneExactCost;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
-      const Eigen::MatrixXd J = plane_jacobian(q, p);
-      const Eigen::VectorXd h =
-          options.column_scaling ? column_scales(J) : Eigen::VectorXd::Ones(4);
+      const auto [J, h] = detail::scaled_plane_jacobian(q, p, options.column_scaling);
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * h.asDiagonal(),
                                                   Eigen::ComputeThinU | Eigen::ComputeThinV);
       const Eigen::VectorXd& s = svd.singularValues();
