@@ -16,8 +16,9 @@ arcid_cli_test(list_json ARGS list --json EXIT 0 STDOUT "\"circle2\"")
 arcid_cli_test(fit2d_exact_json
   ARGS fit2d --method hyper --input ${FIXTURES}/exact_circle.csv --json
   EXIT 0 STDOUT "\"status\": \"ok\".*\"radius\": (2\\.0|1\\.99999999999)")
+# The centre (1, 1) to a few ulps: printed as 1.0 or 0.99999999999999…
 arcid_cli_test(fit2d_stdin ARGS fit2d --method kasa --json STDIN ${FIXTURES}/exact_circle.csv
-  EXIT 0 STDOUT "\"center\": \\[[^]]*1\\.0")
+  EXIT 0 STDOUT "\"center\": \\[[^]]*(1\\.0|0\\.99999999999999)")
 arcid_cli_test(fit2d_collinear_status
   ARGS fit2d --method hyper --input ${FIXTURES}/collinear.csv --json
   EXIT 1 STDOUT "\"status\": \"degenerate_input\"")
