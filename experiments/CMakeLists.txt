@@ -12,7 +12,7 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 arcid_add_module(experiments
   SOURCES
     src/stats.cpp src/kcr.cpp src/records.cpp src/output.cpp src/runner.cpp
-    src/experiment_registry.cpp src/circle2_study.cpp
+    src/experiment_registry.cpp src/scenarios.cpp src/circle2_study.cpp
     src/exp_fitter_comparison.cpp
     src/exp_noise_arc_sweep.cpp
     src/exp_ankle_workspace.cpp

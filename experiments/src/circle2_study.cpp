@@ -85,9 +85,7 @@ void run_circle2_study(const std::string& experiment, const std::string& reprodu
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
         const Circle2Cell& cell = cells[static_cast<std::size_t>(s)];
-        gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(cell.scenario.name),
-                                               static_cast<std::uint64_t>(trial));
-        const gen::Arc2Trial t = gen::make_arc2_trial(cell.arc, cell.noise, engine);
+        const gen::Arc2Trial t = draw_circle2_trial(cell, cfg.seed, trial);
         const Eigen::Matrix3d kcr = kcr_circle2(t.truth, t.true_points, cell.scenario.sigma);
         for (std::size_t m = 0; m < out.size(); ++m) {
           measure(methods.circle2[m].fit(t.points), t, kcr, out[m]);

@@ -7,15 +7,9 @@
 #include <vector>
 
 #include "arcid/experiments/experiment.hpp"
-#include "arcid/generators/arcs.hpp"
+#include "arcid/experiments/scenarios.hpp"
 
 namespace arcid::exp {
-
-struct Circle2Cell {
-  Scenario scenario;  // name, n_points, sigma, reported parameters
-  gen::Arc2Spec arc;
-  gen::NoiseModel noise;
-};
 
 // Runs the study and writes kcr.csv, trials.csv, summary.csv, manifest.json (+ timing.csv when
 // `timing_repetitions` > 0: wall-clock ns per fit, the only non-deterministic output).

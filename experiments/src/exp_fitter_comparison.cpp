@@ -17,18 +17,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
-  std::vector<Circle2Cell> cells;
-  for (const int n : {20, 50, 100}) {
-    Circle2Cell c;
-    c.scenario = {"arc60_n" + std::to_string(n), n, 0.06, {{"arc_deg", 60.0}, {"radius", 1.0}}};
-    c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
-    c.arc.start = 60.0 * kDeg;
-    c.arc.span = 60.0 * kDeg;
-    c.arc.n = n;
-    c.arc.spacing = gen::Spacing::uniform;
-    c.noise = gen::NoiseModel::gaussian(0.06);
-    cells.push_back(c);
-  }
+  const std::vector<Circle2Cell> cells = fitter_comparison_cells();
   const nlohmann::ordered_json options = {
       {"radius", 1.0},
       {"arc_deg", 60.0},
@@ -42,6 +31,22 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
 }
 
 }  // namespace
+
+std::vector<Circle2Cell> fitter_comparison_cells() {
+  std::vector<Circle2Cell> cells;
+  for (const int n : {20, 50, 100}) {
+    Circle2Cell c;
+    c.scenario = {"arc60_n" + std::to_string(n), n, 0.06, {{"arc_deg", 60.0}, {"radius", 1.0}}};
+    c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
+    c.arc.start = 60.0 * kDeg;
+    c.arc.span = 60.0 * kDeg;
+    c.arc.n = n;
+    c.arc.spacing = gen::Spacing::uniform;
+    c.noise = gen::NoiseModel::gaussian(0.06);
+    cells.push_back(c);
+  }
+  return cells;
+}
 
 Experiment fitter_comparison_experiment() {
   return {"fitter-comparison",

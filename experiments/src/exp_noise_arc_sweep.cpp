@@ -13,14 +13,34 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+const std::vector<double> kSigmas{1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
+const std::vector<double> kSpans{10, 30, 60, 120, 240, 360};
+
+std::vector<int> point_counts(bool quick) {
+  return quick ? std::vector<int>{20} : std::vector<int>{20, 100};
+}
+
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
-  const std::vector<double> sigmas{1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
-  const std::vector<double> spans{10, 30, 60, 120, 240, 360};
-  const std::vector<int> counts = cfg.quick ? std::vector<int>{20} : std::vector<int>{20, 100};
+  const std::vector<Circle2Cell> cells = noise_arc_sweep_cells(cfg.quick);
+  const nlohmann::ordered_json options = {
+      {"radius", 1.0},
+      {"sigma_over_r", kSigmas},
+      {"arc_deg", kSpans},
+      {"n_points", point_counts(cfg.quick)},
+      {"spacing", "uniform, endpoints included; full circle without the repeated endpoint"},
+      {"breakdown_rule", "median q / 2.366 > 2 or failure rate > 5 %"}};
+  const Experiment& self = *find_experiment("noise-arc-sweep");
+  run_circle2_study("noise-arc-sweep", std::string(self.reproduces), cells, cfg, methods,
+                    trials_for(self, cfg), dir, options);
+}
+
+}  // namespace
+
+std::vector<Circle2Cell> noise_arc_sweep_cells(bool quick) {
   std::vector<Circle2Cell> cells;
-  for (const int n : counts) {
-    for (const double span : spans) {
-      for (const double sigma : sigmas) {
+  for (const int n : point_counts(quick)) {
+    for (const double span : kSpans) {
+      for (const double sigma : kSigmas) {
         Circle2Cell c;
         const double span_used = span == 360 ? 360.0 * (n - 1) / n : span;
         char name[64];
@@ -36,19 +56,8 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
       }
     }
   }
-  const nlohmann::ordered_json options = {
-      {"radius", 1.0},
-      {"sigma_over_r", sigmas},
-      {"arc_deg", spans},
-      {"n_points", counts},
-      {"spacing", "uniform, endpoints included; full circle without the repeated endpoint"},
-      {"breakdown_rule", "median q / 2.366 > 2 or failure rate > 5 %"}};
-  const Experiment& self = *find_experiment("noise-arc-sweep");
-  run_circle2_study("noise-arc-sweep", std::string(self.reproduces), cells, cfg, methods,
-                    trials_for(self, cfg), dir, options);
+  return cells;
 }
-
-}  // namespace
 
 Experiment noise_arc_sweep_experiment() {
   return {"noise-arc-sweep",

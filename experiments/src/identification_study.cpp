@@ -22,8 +22,8 @@ struct Pipeline {
 
 // The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
 // method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
-std::vector<Pipeline> pipelines(const MethodSet& methods) {
-  static const std::vector<Circle3Method> circle3 = make_circle3_methods(methods.circle2);
+// `circle3` (made from the run's 2D methods) must outlive the pipelines.
+std::vector<Pipeline> pipelines(const std::vector<Circle3Method>& circle3) {
   std::vector<Pipeline> out;
   const PlaneMethod* svd = find_plane_method("svd");
   for (const auto& c : circle3) {
@@ -63,6 +63,21 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
 
 }  // namespace
 
+std::vector<AnkleCell> identification_cells(const gen::AnkleProtocolSpec& protocol) {
+  std::vector<AnkleCell> cells;
+  for (const double sigma : {gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
+    cells.push_back({{name,
+                      protocol.dp_count + protocol.ie_count,
+                      sigma,
+                      {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}},
+                     protocol,
+                     sigma});
+  }
+  return cells;
+}
+
 void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc, double sigma,
                          TrialRecord& r) {
   const Circle3& est = estimate.fit.circle;
@@ -80,23 +95,19 @@ void run_identification_study(const std::string& experiment, const std::string& 
                               const MethodSet& methods, std::int64_t trials,
                               const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
-  const auto chain = pipelines(methods);
-  const AnkleModel model;
+  const std::vector<Circle3Method> circle3 = make_circle3_methods(methods.circle2);
+  const auto chain = pipelines(circle3);
   Study study;
   study.experiment = experiment;
   study.reproduces = reproduces;
   study.kcr_parameters = circle3_kcr_parameters();
   study.axis_metrics = true;
   study.extra_metrics = {"uaj_angle_deg", "uaj_distance", "a_error", "uaj_stj_angle_error_deg"};
-  const std::vector<double> sigmas{gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer};
-  for (const double sigma : sigmas) {
-    char name[64];
-    std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
-    study.scenarios.push_back(
-        {name,
-         protocol.dp_count + protocol.ie_count,
-         sigma,
-         {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}});
+  const std::vector<AnkleCell> cells = identification_cells(protocol);
+  std::vector<double> sigmas;
+  for (const AnkleCell& c : cells) {
+    study.scenarios.push_back(c.scenario);
+    sigmas.push_back(c.sigma);
   }
   for (const auto& p : chain) study.methods.push_back(p.label);
   study.options = {
@@ -114,16 +125,13 @@ void run_identification_study(const std::string& experiment, const std::string& 
        "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-        const double sigma = sigmas[static_cast<std::size_t>(s)];
-        gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(study.scenarios[s].name),
-                                               static_cast<std::uint64_t>(trial));
-        const gen::AnkleTrial t =
-            gen::make_ankle_trial(model, protocol, gen::NoiseModel::gaussian(sigma), engine);
+        const AnkleCell& cell = cells[static_cast<std::size_t>(s)];
+        const gen::AnkleTrial t = draw_ankle_trial(cell, cfg.seed, trial);
         for (std::size_t m = 0; m < out.size(); ++m) {
           TwoAxisOptions options;
           options.plane = chain[m].plane;
           options.circle = chain[m].circle;
-          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, sigma, out[m]);
+          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, cell.sigma, out[m]);
         }
       });
   write_study(study, records, trials, cfg, dir,

@@ -9,6 +9,7 @@
 
 #include "arcid/experiments/experiment.hpp"
 #include "arcid/experiments/records.hpp"
+#include "arcid/experiments/scenarios.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 
@@ -20,6 +21,9 @@ namespace arcid::exp {
 // status, iterations and failure flag to the caller.
 void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc, double sigma,
                          TrialRecord& r);
+
+// The study's scenarios on `protocol`: σ = 0.04 mm (the seed's value) and 0.4 mm.
+std::vector<AnkleCell> identification_cells(const gen::AnkleProtocolSpec& protocol);
 
 void run_identification_study(const std::string& experiment, const std::string& reproduces,
                               const gen::AnkleProtocolSpec& protocol, const RunConfig& cfg,

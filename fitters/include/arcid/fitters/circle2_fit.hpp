@@ -11,6 +11,8 @@
 // geometric fits, the algebraic objective 𝐀ᵀM𝐀/𝐀ᵀN𝐀 (mean over points) for algebraic ones.
 #pragma once
 
+#include <functional>
+
 #include "arcid/core/status.hpp"
 #include "arcid/core/types.hpp"
 
@@ -21,8 +23,11 @@ struct Circle2Fit {
   FitSummary summary;
 };
 
-// A 2D circle fitter with its default options (the registry's Circle2Method::fit).
-using Circle2FitFn = Circle2Fit (*)(Points2 points);
+// A 2D circle fitter with its default options (the registry's Circle2Method::fit). A callable,
+// not a plain function pointer, so a method may carry state: options chosen at run time, or a
+// fitter written in another language (the Python module's methods). The experiments call it from
+// several threads at once, so it must be safe to call concurrently.
+using Circle2FitFn = std::function<Circle2Fit(Points2 points)>;
 
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
 enum class Circle2Start { hyper, taubin, kasa, pratt };
