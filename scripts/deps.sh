@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages arcid needs (clang and its runtimes are for the sanitize preset
-# and the libFuzzer targets), skipping those already installed (so a second run
+# and the libFuzzer targets; pybind11, numpy and pytest for the Python module, matplotlib for its
+# example's plot), skipping those already installed (so a second run
 # is fast). Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev libceres-dev libboost-random-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev libomp-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

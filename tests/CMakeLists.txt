@@ -35,6 +35,9 @@ arcid_add_test(test_fitters_axis
 
 add_subdirectory(apps)
 add_subdirectory(install)
+if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
+  add_subdirectory(python)
+endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
   LIBS arcid::experiments)

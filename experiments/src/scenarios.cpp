@@ -12,8 +12,7 @@ std::vector<Circle2Cell> circle2_cells(std::string_view experiment, bool quick) 
   return {};
 }
 
-gen::Arc2Trial draw_circle2_trial(const Circle2Cell& cell, std::uint64_t seed,
-                                  std::int64_t trial) {
+gen::Arc2Trial draw_circle2_trial(const Circle2Cell& cell, std::uint64_t seed, std::int64_t trial) {
   gen::Engine engine =
       gen::trial_engine(seed, scenario_id(cell.scenario.name), static_cast<std::uint64_t>(trial));
   return gen::make_arc2_trial(cell.arc, cell.noise, engine);
