@@ -7,3 +7,14 @@ foreach(suite fits arrays batch fit3d studies)
   set_tests_properties(python.${suite} PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ARCID_CLI=$<TARGET_FILE:arcid>;OMP_NUM_THREADS=2")
 endforeach()
+
+# The installed package imports from the install test's scratch prefix, not from build/python.
+cmake_path(IS_ABSOLUTE ARCID_PYTHON_INSTALL_DIR absolute_install_dir)
+if(NOT absolute_install_dir)
+  set(installed ${PROJECT_BINARY_DIR}/tests/install/prefix/${ARCID_PYTHON_INSTALL_DIR})
+  add_test(NAME install.python_import
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${installed} ${Python3_EXECUTABLE} -c
+            "import arcid; assert arcid.__file__.startswith('${installed}'), arcid.__file__; assert arcid.fit_circle([[0, 1], [1, 0], [0, -1]]).ok; print('python install: ok')")
+  set_tests_properties(install.python_import PROPERTIES FIXTURES_REQUIRED arcid_installed
+    PASS_REGULAR_EXPRESSION "python install: ok")
+endif()
