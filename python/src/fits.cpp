@@ -27,15 +27,22 @@ const Method& find_or_raise(std::string_view kind, std::string_view name,
                         "'; one of: " + names);
 }
 
-py::dict fit_circle(py::handle points, const std::string& method, const py::dict& options) {
-  const Circle2FitFn fit = circle2_fit_with_options(circle2_method(method), options);
-  const PointRows<2> rows = point_rows<2>(points, "points");
-  Circle2Fit result;
+// Converts `points` to (n, D) rows, runs `fit` on them without the GIL, and returns
+// `to_dict(result, points)`.
+template <int D, typename Fit, typename ToDict>
+py::dict fit_without_gil(py::handle points, const Fit& fit, ToDict to_dict) {
+  const PointRows<D> rows = point_rows<D>(points, "points");
+  decltype(fit(rows.points())) result;
   {
     py::gil_scoped_release release;
     result = fit(rows.points());
   }
-  return circle2_dict(result, rows.points());
+  return to_dict(result, rows.points());
+}
+
+py::dict fit_circle(py::handle points, const std::string& method, const py::dict& options) {
+  return fit_without_gil<2>(points, circle2_fit_with_options(circle2_method(method), options),
+                            &circle2_dict);
 }
 
 // Every fit writes only its own slots, so the result does not depend on the thread count.
@@ -69,26 +76,15 @@ py::tuple fit_circles(py::handle batch, const std::string& method, const py::dic
 }
 
 py::dict fit_plane(py::handle points, const std::string& method, const py::dict& options) {
-  const PlaneFitCall fit = plane_fit_with_options(plane_method(method), options);
-  const PointRows<3> rows = point_rows<3>(points, "points");
-  PlaneFit result;
-  {
-    py::gil_scoped_release release;
-    result = fit(rows.points());
-  }
-  return plane_dict(result, rows.points());
+  return fit_without_gil<3>(points, plane_fit_with_options(plane_method(method), options),
+                            &plane_dict);
 }
 
 py::dict fit_circle3(py::handle points, const std::string& circle, const std::string& plane) {
   const Circle3Method& c = circle3_method(circle);
   const PlaneMethod& p = plane_method(plane);
-  const PointRows<3> rows = point_rows<3>(points, "points");
-  Circle3Fit result;
-  {
-    py::gil_scoped_release release;
-    result = c.fit(rows.points(), p);
-  }
-  return circle3_dict(result, rows.points());
+  return fit_without_gil<3>(
+      points, [&](Points3 q) { return c.fit(q, p); }, &circle3_dict);
 }
 
 py::dict identify(py::handle dp, py::handle ie, const std::string& plane, const std::string& circle,

@@ -77,6 +77,14 @@ constexpr std::array<std::pair<const char*, Circle2Start>, 4> kStarts{{
     {"pratt", Circle2Start::pratt},
 }};
 
+// The start and stopping rule the geometric 2D fits share (LmOptions::gradient_tolerance).
+template <typename Options>
+void read_start_and_stopping(OptionReader& r, Options& o) {
+  r.read_enum("start", o.start, kStarts);
+  r.read("max_iterations", o.max_iterations);
+  r.read("gradient_tolerance", o.gradient_tolerance);
+}
+
 template <typename Options, auto Fit>
 Circle2FitFn bind(Options options) {
   return [options](Points2 points) { return Fit(points, options); };
@@ -91,33 +99,25 @@ Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dic
   Circle2FitFn fit;
   if (name == "lm") {
     LmOptions o;
-    r.read_enum("start", o.start, kStarts);
-    r.read("max_iterations", o.max_iterations);
-    r.read("gradient_tolerance", o.gradient_tolerance);
+    read_start_and_stopping(r, o);
     r.read("initial_lambda", o.initial_lambda);
     fit = bind<LmOptions, fit_circle_lm>(o);
   } else if (name == "chernov-lesort") {
     ChernovLesortOptions o;
-    r.read_enum("start", o.start, kStarts);
-    r.read("max_iterations", o.max_iterations);
-    r.read("gradient_tolerance", o.gradient_tolerance);
+    read_start_and_stopping(r, o);
     r.read("initial_lambda", o.initial_lambda);
     fit = bind<ChernovLesortOptions, fit_circle_chernov_lesort>(o);
   } else if (name == "trust-region") {
     TrustRegionOptions o;
     using S = TrustRegionOptions::Strategy;
-    r.read_enum("start", o.start, kStarts);
+    read_start_and_stopping(r, o);
     r.read_enum("strategy", o.strategy,
                 std::array<std::pair<const char*, S>, 2>{
                     {{"levenberg_marquardt", S::levenberg_marquardt}, {"dogleg", S::dogleg}}});
-    r.read("max_iterations", o.max_iterations);
-    r.read("gradient_tolerance", o.gradient_tolerance);
     fit = bind<TrustRegionOptions, fit_circle_trust_region>(o);
   } else if (name == "landau") {
     LandauOptions o;
-    r.read_enum("start", o.start, kStarts);
-    r.read("max_iterations", o.max_iterations);
-    r.read("gradient_tolerance", o.gradient_tolerance);
+    read_start_and_stopping(r, o);
     r.read("accelerated", o.accelerated);
     fit = bind<LandauOptions, fit_circle_landau>(o);
   } else if (name == "karimaki") {

@@ -36,6 +36,12 @@ py::dict estimate_dict(const AxisEstimate& e) {
   return d;
 }
 
+// The rms of `residuals()` when the fit wrote an estimate for some points, else NaN.
+template <typename Residuals>
+double rms_if_written(const FitSummary& summary, Eigen::Index points, Residuals residuals) {
+  return summary.output_written && points > 0 ? rms(residuals()) : kNaN;
+}
+
 }  // namespace
 
 py::dict summary_dict(const FitSummary& s) {
@@ -52,9 +58,8 @@ py::dict circle2_dict(const Circle2Fit& fit, Points2 points) {
   py::dict d = summary_dict(fit.summary);
   d["center"] = vector_array(fit.circle.center);
   d["radius"] = fit.circle.radius;
-  d["rms_residual"] = fit.summary.output_written && points.cols() > 0
-                          ? rms(circle_residuals(points, fit.circle))
-                          : kNaN;
+  d["rms_residual"] = rms_if_written(fit.summary, points.cols(),
+                                     [&] { return circle_residuals(points, fit.circle); });
   return d;
 }
 
@@ -63,9 +68,8 @@ py::dict plane_dict(const PlaneFit& fit, Points3 points) {
   d["normal"] = vector_array(fit.plane.normal);
   d["offset"] = fit.plane.offset;
   d["jacobian_rank"] = fit.jacobian_rank;
-  d["rms_residual"] = fit.summary.output_written && points.cols() > 0
-                          ? rms(plane_residuals(points, fit.plane))
-                          : kNaN;
+  d["rms_residual"] = rms_if_written(fit.summary, points.cols(),
+                                     [&] { return plane_residuals(points, fit.plane); });
   return d;
 }
 
@@ -80,7 +84,8 @@ py::dict circle3_dict(const Circle3Fit& fit, Points3 points) {
   d["plane"] = plane;
   const bool written = fit.summary.output_written && points.cols() > 0;
   d["axis"] = axis_dict(written ? axis_from_circle(fit.circle, points) : Axis3{});
-  d["rms_residual"] = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
+  d["rms_residual"] = rms_if_written(fit.summary, points.cols(),
+                                     [&] { return circle3_distances(points, fit.circle); });
   return d;
 }
 
