@@ -8,6 +8,14 @@ foreach(suite fits arrays batch fit3d studies)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ARCID_CLI=$<TARGET_FILE:arcid>;OMP_NUM_THREADS=2")
 endforeach()
 
+# The example runs end to end at a small size (the plot only when matplotlib is installed).
+add_test(NAME python.example_compare_my_fitter
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/compare_my_fitter.py
+          --trials 20 --plot ${CMAKE_CURRENT_BINARY_DIR}/compare_my_fitter.png)
+set_tests_properties(python.example_compare_my_fitter PROPERTIES TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=2"
+  PASS_REGULAR_EXPRESSION "three_point_fit.*(plot: |no plot)")
+
 # The installed package imports from the install test's scratch prefix, not from build/python.
 cmake_path(IS_ABSOLUTE ARCID_PYTHON_INSTALL_DIR absolute_install_dir)
 if(NOT absolute_install_dir)
