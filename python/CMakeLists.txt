@@ -12,11 +12,12 @@ set_target_properties(arcid_python PROPERTIES OUTPUT_NAME _arcid
 target_link_libraries(arcid_python PRIVATE arcid::experiments OpenMP::OpenMP_CXX)
 arcid_set_warnings(arcid_python)
 
-# The pure-Python files are copied at build time, so an edit needs no reconfigure.
+# The pure-Python layer is copied next to _arcid whenever it changes (no reconfigure needed).
 set(ARCID_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/arcid/__init__.py)
-add_custom_command(TARGET arcid_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ARCID_PYTHON_SOURCES} ${ARCID_PYTHON_PACKAGE}
-  VERBATIM)
+add_custom_command(OUTPUT ${ARCID_PYTHON_PACKAGE}/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${ARCID_PYTHON_SOURCES} ${ARCID_PYTHON_PACKAGE}
+  DEPENDS ${ARCID_PYTHON_SOURCES} VERBATIM)
+add_custom_target(arcid_python_package ALL DEPENDS ${ARCID_PYTHON_PACKAGE}/__init__.py)
 
 install(TARGETS arcid_python LIBRARY DESTINATION ${ARCID_PYTHON_INSTALL_DIR}/arcid)
 install(FILES ${ARCID_PYTHON_SOURCES} DESTINATION ${ARCID_PYTHON_INSTALL_DIR}/arcid)

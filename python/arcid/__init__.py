@@ -79,11 +79,11 @@ def fit_plane(points, method="svd", **options):
     return _wrap(_arcid.fit_plane(points, method, options))
 
 
-def fit_circle3(points, method="geometric3d", plane="svd"):
+def fit_circle3(points, circle="geometric3d", plane="svd"):
     """Fits a circle in space to (n, 3) points: a plane method, then a 3D circle method
     (``constrained``, ``projected:<2D method>``, ``geometric3d``), both with default options,
     as ``arcid fit3d --plane P --circle C``."""
-    return _wrap(_arcid.fit_circle3(points, method, plane))
+    return _wrap(_arcid.fit_circle3(points, circle, plane))
 
 
 def identify(dp, ie, plane="svd", circle="geometric3d", neutral_index=-1):
@@ -206,7 +206,8 @@ def run(experiment, methods=None, trials=None, seed=1, quick=False, out=None, th
     optionally ``status`` and ``iterations``, as ``fit_circle``'s result has). The experiment
     runs in C++ on ``threads`` threads (0: all cores); a Python function is called under the
     GIL, one call at a time, so it must depend on its points only (then the summary is the same
-    for every thread count). The first exception it raises is re-raised after the run.
+    for every thread count). The first exception it raises is re-raised after the run. Ctrl-C
+    takes effect when the run returns (the C++ run does not poll Python's signals).
 
     ``trials``: per scenario (None: the experiment's default, or its quick size with
     ``quick``). ``out``: a directory for the usual files (trials.csv, summary.csv,

@@ -64,7 +64,7 @@ def save(path, points):
 def test_circle3_matches_the_cli(plane, circle, tmp_path, rng):
     _, _, _, p = arc3(12, 1.0)
     p = p + rng.normal(scale=0.02, size=p.shape)
-    fit = arcid.fit_circle3(p, circle, plane)
+    fit = arcid.fit_circle3(p, circle=circle, plane=plane)
     ref = cli(["fit3d", "--plane", plane, "--circle", circle, "--input", save(tmp_path / "p.csv", p)])
     assert fit.status == ref["status"]
     assert fit.center.tolist() == ref["circle"]["center"]
