@@ -1,8 +1,9 @@
-// Design check of the 2-DOF ankle robot over its workspace (dissertation §3.3; KINEMATICS.md
-// §3.3-3.4): leg-length range, actuator force for the ankle torque requirement and actuator
-// speed for the angular-velocity requirement, in the seed's mode and in the constrained mode.
+// Design check of the 2-DOF ankle robot over its workspace (dissertation §3.3;
+// docs/kinematics.md §3.3-3.4): leg-length range, actuator force for the ankle torque requirement
+// and actuator speed for the angular-velocity requirement, in the seed's mode and in the
+// constrained mode.
 //
-// Grid [ASSUMP, KINEMATICS.md §3.4]: θ_dp × θ_ie at `step_deg` over the workspace, × every
+// Grid [ASSUMP, docs/kinematics.md §3.4]: θ_dp × θ_ie at `step_deg` over the workspace, × every
 // (D1, D2) of the given lists (default {min, mean, max} of the geometry's ranges).
 //
 // Seed mode (what reproduces the seed's 2.1 m/s and 675 N): a_ω = max over the grid of
@@ -22,14 +23,14 @@
 
 namespace arcid {
 
-// Requirements of the seed (§2.2): the ankle torque the platform must handle and the platform's
-// angular velocity bound.
+// Requirements of the dissertation (§2.2): the ankle torque the platform must handle and the
+// platform's angular velocity bound.
 struct DesignRequirements {
   double ankle_torque = 200.0;     // N·m
   double angular_velocity = 10.0;  // rad/s
 };
 
-// The seed's reported results (§3.3).
+// The dissertation's reported results (§3.3).
 struct SeedDesignValues {
   Interval leg_length{0.31, 0.56};    // m
   double min_actuator_force = 675.0;  // N
@@ -38,7 +39,7 @@ struct SeedDesignValues {
 
 struct DesignCheckOptions {
   RobotWorkspace workspace{};
-  // 2° already agrees with 1° to 1e-4 (KINEMATICS.md §3.4); 1° is the default.
+  // 2° already agrees with 1° to 1e-4 (docs/kinematics.md §3.4); 1° is the default.
   double step_deg = 1.0;
   std::vector<double> d1_values;  // m; empty: {d1_range.lo, d1_mean, d1_range.hi}
   std::vector<double> d2_values;  // m; empty: {d2_range.lo, d2_mean, d2_range.hi}
