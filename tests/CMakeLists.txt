@@ -18,6 +18,7 @@ arcid_add_test(test_kinematics
   LIBS arcid::kinematics)
 arcid_add_test(test_generators
   SOURCES generators/test_engine_and_arcs.cpp generators/test_noise.cpp generators/test_ankle_protocol.cpp
+          generators/test_ankle_session.cpp
   LIBS arcid::generators Threads::Threads)
 
 arcid_add_test(test_kinematics_robot
