@@ -28,6 +28,7 @@ struct RunArgs {
   std::string out;
   bool quick = false;
   bool resume = false;
+  std::string grid = "default";
   std::vector<std::string> methods;  // empty: every registered method
 };
 
@@ -49,6 +50,7 @@ exp::RunConfig to_config(const RunArgs& a, const std::string& out) {
   cfg.threads = a.threads;
   cfg.out = out;
   cfg.quick = a.quick;
+  cfg.full_grid = a.grid == "full";
   cfg.resume = a.resume;
   cfg.checkpoint = true;
   cfg.rank = process_group().rank;
@@ -94,6 +96,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   add_common(cmd, a);
   cmd->add_option("--out", a.out, "Output directory")->capture_default_str();
   cmd->add_flag("--quick", a.quick, "Smoke-test size");
+  cmd->add_option("--grid", a.grid,
+                  "Cells: the experiment's default grid, or every cell of its full grid "
+                  "(axis-methods; for sweeps and MPI)")
+      ->check(CLI::IsMember({"default", "full"}))
+      ->capture_default_str();
   cmd->callback([&exit_code] {
     if (a.list) {
       for (const auto& e : exp::experiments()) {

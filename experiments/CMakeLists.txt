@@ -22,6 +22,7 @@ arcid_add_module(experiments
     src/exp_observability.cpp
     src/adversarial_corpus.cpp
     src/exp_adversarial.cpp
+    src/exp_axis_methods.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPS arcid::fitters arcid::generators arcid::kinematics nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

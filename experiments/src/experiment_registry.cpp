@@ -13,6 +13,7 @@ const std::array kExperiments{
     identification_simulated_experiment(),
     identification_experimental_experiment(),
     observability_experiment(),
+    axis_methods_experiment(),
     ankle_workspace_experiment(),
     robot_design_experiment(),
     adversarial_experiment(),

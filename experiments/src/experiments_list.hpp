@@ -13,5 +13,6 @@ Experiment identification_simulated_experiment();
 Experiment identification_experimental_experiment();
 Experiment observability_experiment();
 Experiment adversarial_experiment();
+Experiment axis_methods_experiment();
 
 }  // namespace arcid::exp

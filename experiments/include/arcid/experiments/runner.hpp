@@ -33,6 +33,7 @@ struct RunConfig {
   int threads = 0;  // 0 = all cores
   std::filesystem::path out = "out";
   bool quick = false;       // the experiment's smoke-test size (arcid reproduce --quick)
+  bool full_grid = false;   // sweeps: every cell of the experiment's full grid, not its default
   bool progress = true;     // progress bar on stderr when it is a terminal
   bool checkpoint = false;  // write finished work units to <out>/.units/
   bool resume = false;      // reuse valid unit files from an earlier, interrupted run
