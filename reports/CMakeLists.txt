@@ -7,6 +7,6 @@ arcid_add_module(reports
           src/section_mpi_scaling.cpp
           src/section_benchmarks.cpp
           src/section_identification.cpp
-          src/section_adversarial.cpp
+          src/section_adversarial.cpp src/section_axis_methods.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -70,9 +70,9 @@ AxisCell make_cell(const CellSettings& c) {
   cell.errors.sta_mm = c.sta_mm;
   cell.proximal = c.proximal;
   char name[160];
-  std::snprintf(name, sizeof name, "rom%g_sigma%g_leak%g%s_shank%g%s_sta%g_n%d", c.rom_deg,
-                c.sigma, c.leakage_deg, c.leakage_random ? "r" : "d", c.shank_deg,
-                c.proximal ? "p" : "", c.sta_mm, c.n_poses);
+  std::snprintf(name, sizeof name, "rom%g_sigma%g_leak%g%s_shank%g%s_sta%g_n%d", c.rom_deg, c.sigma,
+                c.leakage_deg, c.leakage_random ? "r" : "d", c.shank_deg, c.proximal ? "p" : "",
+                c.sta_mm, c.n_poses);
   cell.scenario = {name,
                    3 * c.n_poses,
                    c.sigma,
@@ -202,15 +202,7 @@ Eigen::Vector3d nearest_on(const Axis3& axis, const Eigen::Vector3d& p) {
 }
 
 // Extra metrics, in this order (see the study's extra_metrics).
-enum Extra {
-  uaj_angle,
-  uaj_distance,
-  a_error,
-  alpha_error,
-  a_signed,
-  alpha_signed,
-  n_extra
-};
+enum Extra { uaj_angle, uaj_distance, a_error, alpha_error, a_signed, alpha_signed, n_extra };
 
 struct AxisTruth {
   Axis3 uaj, stj;
@@ -222,8 +214,7 @@ double line_angle_deg(const CommonNormal& n) {
   return std::min(n.angle, std::numbers::pi - n.angle) * kRadToDeg;
 }
 
-void measure(const Axis3& uaj, const Axis3& stj, bool ok, const AxisTruth& truth,
-             TrialRecord& r) {
+void measure(const Axis3& uaj, const Axis3& stj, bool ok, const AxisTruth& truth, TrialRecord& r) {
   r.failed = !ok || !uaj.direction.allFinite() || !uaj.point.allFinite() ||
              !stj.direction.allFinite() || !stj.point.allFinite();
   r.extra.assign(n_extra, TrialRecord::kNaNd);
@@ -255,8 +246,8 @@ struct TrialData {
 };
 
 TrialData make_trial(const AxisCell& cell, std::uint64_t seed, std::int64_t trial) {
-  gen::SessionEngines engines =
-      gen::session_engines(seed, scenario_id(cell.scenario.name), static_cast<std::uint64_t>(trial));
+  gen::SessionEngines engines = gen::session_engines(seed, scenario_id(cell.scenario.name),
+                                                     static_cast<std::uint64_t>(trial));
   TrialData d{gen::make_ankle_session(AnkleParameters::dul_johnson(), gen::SubjectSpec{},
                                       gen::ClusterSpec{}, cell.motion, cell.errors, engines)};
   d.dp = motion_input(d.session.dp);
@@ -317,29 +308,32 @@ void run_axis_methods(const RunConfig& cfg, const MethodSet&, const std::filesys
   study.reproduces = std::string(self.reproduces);
   study.kcr_parameters = {};
   study.axis_metrics = true;
-  study.extra_metrics = {"uaj_angle_deg",  "uaj_distance",   "a_error",
+  study.extra_metrics = {"uaj_angle_deg",   "uaj_distance",   "a_error",
                          "alpha_error_deg", "a_signed_error", "alpha_signed_error_deg"};
   for (const auto& c : grid) study.scenarios.push_back(c.scenario);
   for (const auto& m : methods) study.methods.push_back(m.label);
   study.options = {
-      {"model", "Dul & Johnson-derived ankle model, right foot; subjects drawn with Isman & "
-                "Inman's axis spreads (1 SD) and a 5 % foot-size spread"},
-      {"markers", "P8 digitized (bone, no artefact); 4-marker plates of 60 mm on the foot "
-                  "dorsum and the anterior tibia"},
+      {"model",
+       "Dul & Johnson-derived ankle model, right foot; subjects drawn with Isman & "
+       "Inman's axis spreads (1 SD) and a 5 % foot-size spread"},
+      {"markers",
+       "P8 digitized (bone, no artefact); 4-marker plates of 60 mm on the foot "
+       "dorsum and the anterior tibia"},
       {"grid", cfg.full_grid ? "full" : "default (one factor at a time about the baseline)"},
-      {"baseline", "40° arcs (DP and IE), σ 0.4 mm, no leakage, still shank, no artefact, 20 "
-                   "poses per arc, 40 for the circumduction"},
-      {"metrics", "axis_* = STJ, uaj_* = UAJ; distances of the true joint point (nearest P8 at "
-                  "the motion's first pose) from the estimated axis, mm; a, α: D-H row UAJ → STJ"}};
-  const auto records =
-      run_trials(study, trials_for(self, cfg), cfg,
-                 [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-                   const AxisCell& cell = grid[static_cast<std::size_t>(s)];
-                   const TrialData d = make_trial(cell, cfg.seed, trial);
-                   for (std::size_t m = 0; m < out.size(); ++m) {
-                     identify(methods[m], d, cell.proximal, out[m]);
-                   }
-                 });
+      {"baseline",
+       "40° arcs (DP and IE), σ 0.4 mm, no leakage, still shank, no artefact, 20 "
+       "poses per arc, 40 for the circumduction"},
+      {"metrics",
+       "axis_* = STJ, uaj_* = UAJ; distances of the true joint point (nearest P8 at "
+       "the motion's first pose) from the estimated axis, mm; a, α: D-H row UAJ → STJ"}};
+  const auto records = run_trials(study, trials_for(self, cfg), cfg,
+                                  [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
+                                    const AxisCell& cell = grid[static_cast<std::size_t>(s)];
+                                    const TrialData d = make_trial(cell, cfg.seed, trial);
+                                    for (std::size_t m = 0; m < out.size(); ++m) {
+                                      identify(methods[m], d, cell.proximal, out[m]);
+                                    }
+                                  });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (cfg.rank != 0) return;

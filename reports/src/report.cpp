@@ -31,6 +31,8 @@ constexpr std::array kSections{
                     &render_identification},
     SectionRenderer{"observability", "Observability of the identification and pose-set selection",
                     &render_observability},
+    SectionRenderer{"axis-methods", "When is the arc method good enough? Axis methods compared",
+                    &render_axis_methods},
     SectionRenderer{"ankle-workspace", "The ankle workspace: Tables 1-3 and Fig. 2",
                     &render_ankle_workspace},
     SectionRenderer{"robot-design", "The 2-DOF ankle robot: design check (sec. 3.3)",

@@ -43,6 +43,7 @@ void render_benchmarks(const SectionContext& ctx);
 void render_identification(const SectionContext& ctx);
 void render_observability(const SectionContext& ctx);
 void render_adversarial(const SectionContext& ctx);
+void render_axis_methods(const SectionContext& ctx);
 void render_generic_study(const SectionContext& ctx);
 
 }  // namespace arcid::reports
