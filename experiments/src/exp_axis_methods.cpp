@@ -248,8 +248,9 @@ struct TrialData {
 TrialData make_trial(const AxisCell& cell, std::uint64_t seed, std::int64_t trial) {
   gen::SessionEngines engines = gen::session_engines(seed, scenario_id(cell.scenario.name),
                                                      static_cast<std::uint64_t>(trial));
-  TrialData d{gen::make_ankle_session(AnkleParameters::dul_johnson(), gen::SubjectSpec{},
-                                      gen::ClusterSpec{}, cell.motion, cell.errors, engines)};
+  TrialData d;
+  d.session = gen::make_ankle_session(AnkleParameters::dul_johnson(), gen::SubjectSpec{},
+                                      gen::ClusterSpec{}, cell.motion, cell.errors, engines);
   d.dp = motion_input(d.session.dp);
   d.ie = motion_input(d.session.ie);
   d.combined = motion_input(d.session.combined);
