@@ -22,24 +22,15 @@
 #include <numbers>
 
 #include "arcid/core/lines.hpp"
-#include "arcid/core/markers.hpp"
+#include "arcid/experiments/axis_methods.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/stats.hpp"
-#include "arcid/fitters/axis_method.hpp"
-#include "arcid/generators/ankle_session.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-struct AxisCell {
-  Scenario scenario;
-  gen::SessionMotion motion;
-  gen::ProtocolErrors errors;
-  bool proximal = false;
-};
 
 struct CellSettings {
   double rom_deg = 40.0;
@@ -52,8 +43,8 @@ struct CellSettings {
   int n_poses = 20;
 };
 
-AxisCell make_cell(const CellSettings& c) {
-  AxisCell cell;
+AxisMethodsCell make_cell(const CellSettings& c) {
+  AxisMethodsCell cell;
   // Each arc sweeps rom_deg, up to its joint's range in the model (DP 70°, IE 40°).
   cell.motion.dp_rom_deg = std::min(c.rom_deg, 70.0);
   cell.motion.ie_rom_deg = std::min(c.rom_deg, 40.0);
@@ -89,9 +80,11 @@ AxisCell make_cell(const CellSettings& c) {
 
 // The default grid: one factor at a time about a baseline (40° arcs, σ 0.4 mm, no protocol
 // error, 20 poses per arc), sized for `arcid reproduce`. The full grid crosses every level.
-std::vector<AxisCell> cells(bool full) {
+}  // namespace
+
+std::vector<AxisMethodsCell> axis_methods_cells(bool full) {
   const CellSettings base;
-  std::vector<AxisCell> out;
+  std::vector<AxisMethodsCell> out;
   if (full) {
     for (double rom : {5.0, 10.0, 20.0, 40.0, 70.0})
       for (double sigma : {0.1, 0.4, 1.0})
@@ -142,27 +135,20 @@ std::vector<AxisCell> cells(bool full) {
   return out;
 }
 
-// What a method is given: the digitized point P8 or the foot plate's markers.
-enum class Points { p8, plate };
-
-struct Contender {
-  std::string label;
-  const AxisMethod* method;
-  Points points;
-};
-
-std::vector<Contender> contenders() {
-  std::vector<Contender> out;
+std::vector<AxisContender> axis_contenders() {
+  std::vector<AxisContender> out;
   for (const char* arc : {"arc:svd+geometric3d", "arc:svd+projected:riemann", "arc:lm+constrained"})
-    out.push_back({arc, find_axis_method(arc), Points::p8});
+    out.push_back({arc, find_axis_method(arc), AxisPoints::p8});
   for (const char* m : {"gl", "bcls", "geometric-axis"}) {
-    out.push_back({std::string(m) + "/P8", find_axis_method(m), Points::p8});
-    out.push_back({std::string(m) + "/plate", find_axis_method(m), Points::plate});
+    out.push_back({std::string(m) + "/P8", find_axis_method(m), AxisPoints::p8});
+    out.push_back({std::string(m) + "/plate", find_axis_method(m), AxisPoints::plate});
   }
   for (const char* m : {"sara", "att", "mfha", "two-axis"})
-    out.push_back({m, find_axis_method(m), Points::plate});
+    out.push_back({m, find_axis_method(m), AxisPoints::plate});
   return out;
 }
+
+namespace {
 
 MarkerTrajectories trajectories(const std::vector<Eigen::Matrix3Xd>& markers, char prefix) {
   const Eigen::Index n = markers.empty() ? 0 : markers.front().cols();
@@ -178,20 +164,14 @@ MarkerTrajectories trajectories(const std::vector<Eigen::Matrix3Xd>& markers, ch
   return make_marker_trajectories(std::move(names), frames, "mm");
 }
 
-// One motion as every method sees it.
-struct MotionInput {
-  MarkerTrajectories p8, plate, shank;
-  Eigen::Vector3d p8_first;  // true P8 at the first pose: fixes the true joint point
-};
-
 MotionInput motion_input(const gen::MotionRecording& rec) {
   return {trajectories({rec.digitizer}, 'P'), trajectories(rec.foot_markers, 'F'),
           trajectories(rec.shank_markers, 'S'), rec.true_digitizer.col(0)};
 }
 
-AxisFit run(const Contender& c, const MotionInput& in, bool proximal) {
+AxisFit run(const AxisContender& c, const MotionInput& in, bool proximal) {
   AxisInput input;
-  input.distal = c.points == Points::p8 ? &in.p8 : &in.plate;
+  input.distal = c.points == AxisPoints::p8 ? &in.p8 : &in.plate;
   input.proximal = proximal ? &in.shank : nullptr;
   return c.method->fit(input);
 }
@@ -203,12 +183,6 @@ Eigen::Vector3d nearest_on(const Axis3& axis, const Eigen::Vector3d& p) {
 
 // Extra metrics, in this order (see the study's extra_metrics).
 enum Extra { uaj_angle, uaj_distance, a_error, alpha_error, a_signed, alpha_signed, n_extra };
-
-struct AxisTruth {
-  Axis3 uaj, stj;
-  Eigen::Vector3d uaj_point, stj_point;  // the true joint points
-  double a = kNaN, alpha_deg = kNaN;
-};
 
 double line_angle_deg(const CommonNormal& n) {
   return std::min(n.angle, std::numbers::pi - n.angle) * kRadToDeg;
@@ -239,16 +213,13 @@ AxisTruth truth_of(const Axis3& uaj, const Axis3& stj, const Eigen::Vector3d& ua
   return t;
 }
 
-struct TrialData {
-  gen::AnkleSession session;
-  MotionInput dp, ie, combined;
-  AxisTruth isolated, circumduction;
-};
+}  // namespace
 
-TrialData make_trial(const AxisCell& cell, std::uint64_t seed, std::int64_t trial) {
+AxisMethodsTrial make_axis_methods_trial(const AxisMethodsCell& cell, std::uint64_t seed,
+                                         std::int64_t trial) {
   gen::SessionEngines engines = gen::session_engines(seed, scenario_id(cell.scenario.name),
                                                      static_cast<std::uint64_t>(trial));
-  TrialData d;
+  AxisMethodsTrial d;
   d.session = gen::make_ankle_session(AnkleParameters::dul_johnson(), gen::SubjectSpec{},
                                       gen::ClusterSpec{}, cell.motion, cell.errors, engines);
   d.dp = motion_input(d.session.dp);
@@ -262,7 +233,8 @@ TrialData make_trial(const AxisCell& cell, std::uint64_t seed, std::int64_t tria
   return d;
 }
 
-void identify(const Contender& c, const TrialData& d, bool proximal, TrialRecord& r) {
+void identify_axes(const AxisContender& c, const AxisMethodsTrial& d, bool proximal,
+                   TrialRecord& r) {
   if (c.method->axes == 2) {
     const AxisFit fit = run(c, d.combined, proximal);
     r.status = fit.summary.status;
@@ -278,17 +250,19 @@ void identify(const Contender& c, const TrialData& d, bool proximal, TrialRecord
   measure(uaj.axis, stj.axis, uaj.summary.ok() && stj.summary.ok(), d.isolated, r);
 }
 
+namespace {
+
 // Median wall time of one identification (both axes) per method, on trial 0 of the first cell.
-std::string timing_csv(const AxisCell& cell, const std::vector<Contender>& methods,
+std::string timing_csv(const AxisMethodsCell& cell, const std::vector<AxisContender>& methods,
                        std::uint64_t seed, int repetitions) {
   CsvTable t({"scenario", "method", "median_us_per_identification"});
-  const TrialData d = make_trial(cell, seed, 0);
-  for (const Contender& c : methods) {
+  const AxisMethodsTrial d = make_axis_methods_trial(cell, seed, 0);
+  for (const AxisContender& c : methods) {
     std::vector<double> us;
     for (int k = 0; k < repetitions; ++k) {
       TrialRecord r;
       const auto start = std::chrono::steady_clock::now();
-      identify(c, d, cell.proximal, r);
+      identify_axes(c, d, cell.proximal, r);
       us.push_back(
           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
               .count());
@@ -302,8 +276,8 @@ std::string timing_csv(const AxisCell& cell, const std::vector<Contender>& metho
 void run_axis_methods(const RunConfig& cfg, const MethodSet&, const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
   const Experiment& self = *find_experiment("axis-methods");
-  const std::vector<AxisCell> grid = cells(cfg.full_grid);
-  const std::vector<Contender> methods = contenders();
+  const std::vector<AxisMethodsCell> grid = axis_methods_cells(cfg.full_grid);
+  const std::vector<AxisContender> methods = axis_contenders();
   Study study;
   study.experiment = "axis-methods";
   study.reproduces = std::string(self.reproduces);
@@ -329,10 +303,11 @@ void run_axis_methods(const RunConfig& cfg, const MethodSet&, const std::filesys
        "the motion's first pose) from the estimated axis, mm; a, α: D-H row UAJ → STJ"}};
   const auto records = run_trials(study, trials_for(self, cfg), cfg,
                                   [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-                                    const AxisCell& cell = grid[static_cast<std::size_t>(s)];
-                                    const TrialData d = make_trial(cell, cfg.seed, trial);
+                                    const AxisMethodsCell& cell = grid[static_cast<std::size_t>(s)];
+                                    const AxisMethodsTrial d =
+                                        make_axis_methods_trial(cell, cfg.seed, trial);
                                     for (std::size_t m = 0; m < out.size(); ++m) {
-                                      identify(methods[m], d, cell.proximal, out[m]);
+                                      identify_axes(methods[m], d, cell.proximal, out[m]);
                                     }
                                   });
   const double wall =

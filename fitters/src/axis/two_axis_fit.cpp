@@ -167,8 +167,10 @@ AxisFit fit_axis_two_axis(const AxisInput& input, const TwoAxisFitOptions& optio
   const Eigen::VectorXd& s = null.singularValues();
   const double excitation = s[7] / s[0];
   std::vector<AxisDiagnostic> diagnostics{{"excitation", excitation}};
-  // 1e-8: rounding of exact rotations gives ~1e-16; a joint that moves by 0.01° gives ~1e-4.
-  if (!(excitation > 1e-8)) {
+  // 1e-13: rounding of exact rotations gives ~1e-16 when one joint is still; a full ankle
+  // circumduction (DP ±35°, IE ±20°) gives only ~1e-9, because over such ranges the chain's
+  // trigonometric terms are nearly dependent.
+  if (!(excitation > 1e-13)) {
     return detail::failed_axis(
         data, fit_failure(FitStatus::degenerate_input, "the motion does not move both joints"));
   }
