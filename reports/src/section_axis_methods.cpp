@@ -89,6 +89,9 @@ std::string verdict(const std::vector<Entry>& e, const std::string& what, const 
   const double se = std::hypot(arc->se, best.se);
   if (arc->method == best.method) {
     text += " — the arc method wins";
+  } else if (!std::isfinite(se)) {
+    text += "; " + std::string(kArc) + " " + fmt(arc->value) + unit +
+            " (no standard error at this trial count: undecided)";
   } else if (diff < 2.0 * se) {
     text += "; " + std::string(kArc) + " " + fmt(arc->value) + unit +
             " is indistinguishable at this trial count";
@@ -144,7 +147,7 @@ void render_axis_methods(const SectionContext& ctx) {
   const std::vector<std::string> methods = s.distinct("method");
 
   // The three-line summary: the baseline and the cells where the arc method loses.
-  int arc_loses = 0, arc_ties_or_wins = 0;
+  int arc_loses = 0, arc_ties_or_wins = 0, undecided = 0;
   std::string worst_cell;
   double worst_ratio = 0.0;
   for (const Cell& c : cells) {
@@ -158,7 +161,10 @@ void render_axis_methods(const SectionContext& ctx) {
         best_se = x.se;
       }
     }
-    if (!std::isfinite(arc->value) || arc->value - best > 2.0 * std::hypot(arc->se, best_se)) {
+    const double se = std::hypot(arc->se, best_se);
+    if (std::isfinite(arc->value) && best < arc->value && !std::isfinite(se)) {
+      ++undecided;
+    } else if (!std::isfinite(arc->value) || arc->value - best > 2.0 * se) {
       ++arc_loses;
       const double ratio = std::isfinite(arc->value) ? arc->value / best : INFINITY;
       if (ratio > worst_ratio) {
@@ -175,7 +181,8 @@ void render_axis_methods(const SectionContext& ctx) {
       "4-marker foot plate (/plate). " +
       std::string(kArc) + " is best or statistically tied on the STJ direction in " +
       std::to_string(arc_ties_or_wins) + " of " + std::to_string(arc_ties_or_wins + arc_loses) +
-      " conditions" +
+      " decided conditions" +
+      (undecided > 0 ? " (" + std::to_string(undecided) + " undecided: no standard error)" : "") +
       (arc_loses > 0 ? "; it loses in " + std::to_string(arc_loses) + ", worst " +
                            fmt(worst_ratio) + "× at " + worst_cell + "."
                      : ".") +
