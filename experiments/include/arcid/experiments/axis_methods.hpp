@@ -3,7 +3,7 @@
 // methods it compares, one trial's data and one method's identification of both axes.
 //
 // Units: millimetres and degrees; every axis in the lab frame of the motion's first pose (the
-// shank frame there). docs/experiments.md describes the experiment.
+// shank frame there). docs/experiments.md §2.10 describes the experiment.
 #pragma once
 
 #include <Eigen/Core>
