@@ -8,11 +8,8 @@
 namespace arcid {
 AxisFit fit_axis_bcls(const AxisInput& input, const BclsOptions& options) {
   detail::AxisData data;
-  if (const FitSummary s = detail::prepare_axis_data(input, {}, data); !s.ok()) {
-    return detail::failed_axis(data, s);
-  }
   detail::SphereSystem system;
-  if (const FitSummary s = detail::build_sphere_system(data, system); !s.ok()) {
+  if (const FitSummary s = detail::prepare_sphere_system(input, data, system); !s.ok()) {
     return detail::failed_axis(data, s);
   }
   Eigen::Vector3d c = detail::hinge_centre(system, system.b);
@@ -36,7 +33,7 @@ AxisFit fit_axis_bcls(const AxisInput& input, const BclsOptions& options) {
     c = next;
   }
   const std::vector<AxisDiagnostic> diagnostics{
-      {"hinge_index", system.eigenvalues[0] / system.eigenvalues[2]},
+      {"hinge_index", detail::hinge_index(system)},
       {"noise_sigma", std::sqrt(sigma2) * data.normalization.scale}};
   const double cost = detail::sphere_cost(system, c);
   return detail::finish_axis(
