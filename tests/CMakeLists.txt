@@ -18,6 +18,7 @@ arcid_add_test(test_kinematics
   LIBS arcid::kinematics)
 arcid_add_test(test_generators
   SOURCES generators/test_engine_and_arcs.cpp generators/test_noise.cpp generators/test_ankle_protocol.cpp
+          generators/test_ankle_session.cpp
   LIBS arcid::generators Threads::Threads)
 
 arcid_add_test(test_kinematics_robot
@@ -43,6 +44,7 @@ if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
 endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+          experiments/test_axis_methods.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp

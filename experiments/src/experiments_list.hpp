@@ -16,6 +16,7 @@ Experiment identification_simulated_experiment();
 Experiment identification_experimental_experiment();
 Experiment observability_experiment();
 Experiment adversarial_experiment();
+Experiment axis_methods_experiment();
 
 // The scenarios of the 2D circle studies (scenarios.hpp hands them out by experiment name).
 std::vector<Circle2Cell> fitter_comparison_cells();
