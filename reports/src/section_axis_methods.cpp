@@ -1,9 +1,10 @@
 // Report section of axis-methods: when is the arc method good enough?
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <optional>
 #include <sstream>
 
+#include "findings.hpp"
 #include "gnuplot.hpp"
 #include "sections.hpp"
 
@@ -57,49 +58,37 @@ std::string describe_cell(const Cell& c) {
   return o.str();
 }
 
-struct Entry {
-  std::string method;
-  double value, se, failure;
+Metric metric(const std::string& name, const std::string& label, const std::string& unit) {
+  return {"median_" + name, "se_median_" + name, label, unit};
+}
+
+// Where the arc reference stands against the best method of a condition on one metric.
+struct ArcStanding {
+  std::optional<MethodValue> best, arc;
+  std::optional<Comparison> comparison;  // arc vs best, absent when the arc is the best
 };
 
-std::vector<Entry> entries(const Table& s, const std::string& scenario, const std::string& metric) {
-  std::vector<Entry> out;
-  for (const auto r : s.where("scenario", scenario)) {
-    out.push_back({s.at(r, "method"), s.number(r, "median_" + metric),
-                   s.number(r, "se_median_" + metric), s.number(r, "failure_rate")});
+ArcStanding standing(const Table& s, const std::string& scenario, const Metric& m) {
+  const std::vector<MethodValue> v = values(s, scenario, m);
+  ArcStanding out;
+  for (const MethodValue& x : v) {
+    if (x.method == kArc) out.arc = x;
+    if (!out.best || x.value < out.best->value ||
+        (x.value == out.best->value && x.failure_rate < out.best->failure_rate)) {
+      out.best = x;
+    }
   }
+  if (out.best && out.arc && out.best->method != kArc)
+    out.comparison = compare(*out.arc, *out.best);
   return out;
 }
 
-// One line per metric: the best method, and the arc reference beside it, decided by two
-// standard errors of the difference (ties are said to be ties).
-std::string verdict(const std::vector<Entry>& e, const std::string& what, const std::string& unit) {
-  const auto finite = [](const Entry& x) { return std::isfinite(x.value); };
-  std::vector<Entry> ok;
-  std::copy_if(e.begin(), e.end(), std::back_inserter(ok), finite);
-  if (ok.empty()) return what + ": no method has a defined median (failures ≥ half).";
-  const Entry best =
-      *std::min_element(ok.begin(), ok.end(), [](auto& a, auto& b) { return a.value < b.value; });
-  const auto arc = std::find_if(e.begin(), e.end(), [](auto& x) { return x.method == kArc; });
-  std::string text = what + ": best " + best.method + " " + fmt(best.value) + unit + " (failures " +
-                     fmt(100 * best.failure) + " %)";
-  if (arc == e.end()) return text + ".";
-  if (!std::isfinite(arc->value)) return text + "; " + kArc + " has no defined median.";
-  const double diff = arc->value - best.value;
-  const double se = std::hypot(arc->se, best.se);
-  if (arc->method == best.method) {
-    text += " — the arc method wins";
-  } else if (!std::isfinite(se)) {
-    text += "; " + std::string(kArc) + " " + fmt(arc->value) + unit +
-            " (no standard error at this trial count: undecided)";
-  } else if (diff < 2.0 * se) {
-    text += "; " + std::string(kArc) + " " + fmt(arc->value) + unit +
-            " is indistinguishable at this trial count";
-  } else {
-    text += "; " + std::string(kArc) + " " + fmt(arc->value) + unit + " is " +
-            fmt(arc->value / best.value) + "× worse (" + fmt(diff / se, 2) + " SE)";
-  }
-  return text + ".";
+// One cell of the finding table: the best method, and the arc reference beside it, decided by
+// the two-standard-error rule (ties are said to be ties).
+std::string verdict(const ArcStanding& a, const std::string& unit) {
+  if (!a.best) return "—";
+  if (!a.comparison) return describe(*a.best, unit) + ": the arc method is best";
+  return "best " + describe(*a.comparison, unit);
 }
 
 // Lines of one metric against one factor, a block per method (gnuplot "index").
@@ -146,48 +135,40 @@ void render_axis_methods(const SectionContext& ctx) {
   const Cell base = cells.front();
   const std::vector<std::string> methods = s.distinct("method");
 
-  // The three-line summary: the baseline and the cells where the arc method loses.
-  int arc_loses = 0, arc_ties_or_wins = 0, undecided = 0;
-  std::string worst_cell;
+  // The three-line summary: in how many conditions the arc reference is best, tied or beaten.
+  const Metric stj = metric("axis_angle_deg", "STJ direction", "°");
+  int arc_loses = 0, arc_holds = 0;
+  std::string worst;
   double worst_ratio = 0.0;
   for (const Cell& c : cells) {
-    const auto e = entries(s, c.scenario, "axis_angle_deg");
-    const auto arc = std::find_if(e.begin(), e.end(), [](auto& x) { return x.method == kArc; });
-    if (arc == e.end()) continue;
-    double best = arc->value, best_se = arc->se;
-    for (const auto& x : e) {
-      if (std::isfinite(x.value) && x.value < best) {
-        best = x.value;
-        best_se = x.se;
-      }
+    const ArcStanding a = standing(s, c.scenario, stj);
+    if (!a.arc) continue;
+    if (!a.comparison || !a.comparison->distinguishable || a.comparison->better.method == kArc) {
+      ++arc_holds;
+      continue;
     }
-    const double se = std::hypot(arc->se, best_se);
-    if (std::isfinite(arc->value) && best < arc->value && !std::isfinite(se)) {
-      ++undecided;
-    } else if (!std::isfinite(arc->value) || arc->value - best > 2.0 * se) {
-      ++arc_loses;
-      const double ratio = std::isfinite(arc->value) ? arc->value / best : INFINITY;
-      if (ratio > worst_ratio) {
-        worst_ratio = ratio;
-        worst_cell = describe_cell(c);
-      }
-    } else {
-      ++arc_ties_or_wins;
+    ++arc_loses;
+    const double ratio = a.arc->value / a.best->value;
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      worst = describe_cell(c) + " (" + describe(*a.comparison, stj.unit) + ")";
     }
   }
+  const std::string tally =
+      std::to_string(arc_holds) + " of " + std::to_string(arc_holds + arc_loses) + " conditions";
+  ctx.summary = {
+      "Every axis method sees the same simulated subjects, trials and noise draws; the arc "
+      "method fits the digitized point P8, the marker methods P8 alone (/P8) or a 4-marker "
+      "foot plate (/plate).",
+      std::string(kArc) + " is best or indistinguishable from the best on the STJ direction in " +
+          tally + ".",
+      arc_loses > 0 ? "It loses most at " + worst + "."
+                    : "No condition shows it beaten by two standard errors."};
+
   ctx.doc.paragraph(
-      "Every axis method runs on the same simulated subjects, trials and noise draws: the arc "
-      "pipelines on the digitized point P8, the marker-based methods on P8 alone (/P8) and on a "
-      "4-marker foot plate (/plate). " +
-      std::string(kArc) + " is best or statistically tied on the STJ direction in " +
-      std::to_string(arc_ties_or_wins) + " of " + std::to_string(arc_ties_or_wins + arc_loses) +
-      " decided conditions" +
-      (undecided > 0 ? " (" + std::to_string(undecided) + " undecided: no standard error)" : "") +
-      (arc_loses > 0 ? "; it loses in " + std::to_string(arc_loses) + ", worst " +
-                           fmt(worst_ratio) + "× at " + worst_cell + "."
-                     : ".") +
-      " Medians count a failed trial as an infinite error; ties are differences under two "
-      "standard errors.");
+      "Medians count a failed trial as an infinite error; methods whose medians differ by less "
+      "than two standard errors of the difference are called indistinguishable at the trial "
+      "count (docs/statistics.md).");
 
   std::vector<Cell> by_rom, by_leak, by_shank_with, by_shank_without, by_sta;
   for (const Cell& c : cells) {
@@ -238,25 +219,27 @@ void render_axis_methods(const SectionContext& ctx) {
   }
 
   ctx.doc.heading(3, "Finding: which method is best in each condition");
+  const std::vector<Metric> columns{stj, metric("axis_distance", "STJ position", "mm"),
+                                    metric("uaj_angle_deg", "UAJ direction", "°"),
+                                    metric("a_error", "D-H a", "mm")};
   std::vector<std::vector<std::string>> rows;
   for (const Cell& c : cells) {
-    rows.push_back({describe_cell(c),
-                    verdict(entries(s, c.scenario, "axis_angle_deg"), "STJ direction", "°"),
-                    verdict(entries(s, c.scenario, "axis_distance"), "STJ position", " mm"),
-                    verdict(entries(s, c.scenario, "uaj_angle_deg"), "UAJ direction", "°"),
-                    verdict(entries(s, c.scenario, "a_error"), "D-H a", " mm")});
+    std::vector<std::string> row{describe_cell(c)};
+    for (const Metric& m : columns) row.push_back(verdict(standing(s, c.scenario, m), m.unit));
+    rows.push_back(std::move(row));
   }
   ctx.doc.table({"condition", "STJ direction", "STJ position", "UAJ direction", "D-H a"}, rows,
                 "Per condition: the best method by median error and where the arc reference " +
                     std::string(kArc) +
                     " stands (ties: under two standard errors of the "
                     "difference). Full numbers in summary.csv.");
-  ctx.doc.paragraph(
-      "The seed calls the arc method \"simple, accurate and robust\". Simple holds (one point, "
-      "two closed-form or small fits). Accurate and robust hold where the table above says the "
-      "arc reference wins or ties, and fail where it loses: " +
-      std::to_string(arc_loses) + " of " + std::to_string(arc_ties_or_wins + arc_loses) +
-      " conditions on the STJ direction.");
+  ctx.doc.bullets(
+      {"Seed: the arc method is \"simple, accurate and robust\". Simple holds (one point, a "
+       "plane and a circle per joint). Accurate and robust " +
+       std::string(arc_loses == 0 ? "hold" : "do not hold in general") + ": " + kArc +
+       " is best or indistinguishable from the best on the STJ direction in " + tally +
+       (arc_loses > 0 ? " and beaten in " + std::to_string(arc_loses) + "; the table says where."
+                      : ".")});
   render_summary_table(ctx, s, "axis-methods summary (key columns).");
 }
 
