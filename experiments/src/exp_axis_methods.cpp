@@ -324,8 +324,9 @@ Experiment axis_methods_experiment() {
           "new: the arc method against the marker-based axis methods under realistic errors",
           "every axis method on the same subjects and noise: ROM, σ, leakage, shank motion, "
           "soft-tissue artefact, pose count",
-          // two-axis dominates the cost (0.1-4 s per identification on noisy data)
-          60,
+          // two-axis dominates the cost (0.1-4 s per identification on noisy data: its Ceres
+          // iterations often reach their cap), so the default is small; --trials for more
+          30,
           2,
           &run_axis_methods};
 }
