@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 arcid_add_module(reports
   SOURCES src/report.cpp src/table.cpp src/document.cpp src/gnuplot.cpp src/section_common.cpp
+          src/rank_correlation.cpp
           src/section_fitter_comparison.cpp src/section_noise_arc_sweep.cpp
           src/section_ankle_workspace.cpp
           src/section_robot_design.cpp

@@ -37,10 +37,16 @@ add_subdirectory(apps)
 add_subdirectory(install)
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+          experiments/test_summary_columns.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
-  SOURCES experiments/test_adversarial.cpp
+  SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp
   LIBS arcid::experiments)
+arcid_add_test(test_reports
+  SOURCES reports/test_rank_correlation.cpp
+  LIBS arcid::reports)
+# Internal helpers of the report (reports/src), tested directly.
+target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 # Under ASan a fit is ~10× slower: 2000 trials make a run as long as 20000 in Release.
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   set(kill_resume_trials 2000)
@@ -57,6 +63,10 @@ if(ARCID_WITH_MPI)
   set_tests_properties(experiments.mpi_two_ranks PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+add_test(NAME reports.ankle_finding
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_ankle_finding.sh $<TARGET_FILE:arcid>
+          ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture/ankle-workspace)
+set_tests_properties(reports.ankle_finding PROPERTIES PASS_REGULAR_EXPRESSION "ankle finding: ok")
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)

@@ -107,15 +107,37 @@ std::atomic<bool> g_stop_requested{false};
 
 extern "C" void on_sigint(int) { g_stop_requested.store(true); }
 
-// Identifies a run configuration: units written by a different study, seed or trial count are
-// never reused.
-std::uint64_t study_fingerprint(const Study& study, std::int64_t trials, const RunConfig& cfg) {
-  std::string key = study.experiment + "|" + std::to_string(trials) + "|" +
-                    std::to_string(cfg.seed) + "|" + std::to_string(cfg.unit_size) + "|" +
-                    std::to_string(study.extra_metrics.size());
-  for (const auto& s : study.scenarios) key += "|" + s.name;
-  for (const auto& m : study.methods) key += "|" + m;
-  return scenario_id(key);
+// What identifies a run: units written by a different study, seed, trial count or method list
+// are never reused. Saved next to the units, so a resume can say what differs.
+nlohmann::ordered_json run_identity(const Study& study, std::int64_t trials, const RunConfig& cfg) {
+  std::vector<std::string> scenarios;
+  for (const auto& s : study.scenarios) scenarios.push_back(s.name);
+  return {{"experiment", study.experiment}, {"trials", trials},
+          {"seed", cfg.seed},               {"unit_size", cfg.unit_size},
+          {"scenarios", scenarios},         {"methods", study.methods},
+          {"extra_metrics", study.extra_metrics}};
+}
+
+// Refuses to resume into units of another run, naming each setting that differs. Without a saved
+// identity there is nothing to compare; each unit's fingerprint still guards it.
+void check_resumable(const std::filesystem::path& units, const nlohmann::ordered_json& identity) {
+  std::ifstream in(units / "run.json");
+  if (!in) return;
+  const auto saved = nlohmann::ordered_json::parse(in, nullptr, false);
+  std::string differences;
+  for (const auto& [key, value] : identity.items()) {
+    const bool same = saved.is_object() && saved.contains(key) && saved[key] == value;
+    if (same) continue;
+    differences += (differences.empty() ? "" : "; ") + key + " " +
+                   (saved.is_object() && saved.contains(key) ? saved[key].dump() : "unknown") +
+                   " there, " + value.dump() + " here";
+  }
+  if (!differences.empty()) {
+    throw std::invalid_argument("--resume: the work units in " + units.string() +
+                                " belong to another run (" + differences +
+                                "); resume with the original arguments, or run without --resume "
+                                "to start over");
+  }
 }
 
 // Unit file: magic, fingerprint, record count, then the records field by field. Written and read
@@ -224,7 +246,8 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
   const std::int64_t unit_size = std::max(1, cfg.unit_size);
   const std::int64_t units_per_scenario = (trials + unit_size - 1) / unit_size;
   const std::int64_t n_units = n_scenarios * units_per_scenario;
-  const std::uint64_t fingerprint = study_fingerprint(study, trials, cfg);
+  const nlohmann::ordered_json identity = run_identity(study, trials, cfg);
+  const std::uint64_t fingerprint = scenario_id(identity.dump());
   std::vector<TrialRecord> records(static_cast<std::size_t>(n_scenarios * trials * n_methods));
   const auto unit_records = [&](std::int64_t unit) {
     const std::int64_t scenario = unit / units_per_scenario;
@@ -233,16 +256,26 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
     return std::span<TrialRecord>(records.data() + (scenario * trials + first) * n_methods,
                                   static_cast<std::size_t>(count * n_methods));
   };
+  if (cfg.checkpoint && cfg.resume) check_resumable(cfg.out / ".units", identity);
   if (cfg.checkpoint && !cfg.resume && cfg.rank == 0) {
     std::filesystem::remove_all(cfg.out / ".units");
   }
   if (cfg.ranks > 1) cfg.barrier();
-  if (cfg.checkpoint) std::filesystem::create_directories(cfg.out / ".units");
+  if (cfg.checkpoint) {
+    std::filesystem::create_directories(cfg.out / ".units");
+    if (cfg.rank == 0) write_file_atomic(cfg.out / ".units" / "run.json", identity.dump(2) + "\n");
+  }
   // Units this process computes: its share, less those already saved by an earlier run.
   std::vector<std::int64_t> todo;
   for (std::int64_t u = cfg.rank; u < n_units; u += cfg.ranks) {
     if (cfg.resume && load_unit(unit_path(cfg, u), fingerprint, unit_records(u))) continue;
     todo.push_back(u);
+  }
+  if (cfg.resume && cfg.progress && cfg.ranks == 1) {
+    const auto reused = n_units - static_cast<std::int64_t>(todo.size());
+    std::fprintf(stderr, "arcid: resuming %s: %lld of %lld work units reused\n",
+                 cfg.out.string().c_str(), static_cast<long long>(reused),
+                 static_cast<long long>(n_units));
   }
   Progress progress(study.experiment, static_cast<std::int64_t>(todo.size()),
                     cfg.progress && cfg.rank == 0);

@@ -1,4 +1,5 @@
 // Report section of ankle-workspace: Tables 1–3 and Fig. 2 beside the seed's numbers.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -9,17 +10,26 @@ namespace arcid::reports {
 
 void render_ankle_workspace(const SectionContext& ctx) {
   const Table w = Table::read(ctx.dir / "workspace.csv");
+  // What "reproduced" means for each table: Table 1 within 1.45 mm (the model's agreement with
+  // the seed, KINEMATICS.md 1.2), Table 2 within half a unit of the seed's last printed digit, the
+  // axis angles within one unit of it. Table 3 is not claimed (tolerance NaN): the seed gives
+  // neither its intervals nor which parameters vary.
   const struct {
     const char* table;
     const char* caption;
+    const char* unit;
+    double tolerance;
   } tables[] = {{"table1",
                  "Table 1: coordinate ranges of P_f (mm, table axes X anterior, Y "
-                 "medial, Z up, relative to standing)."},
+                 "medial, Z up, relative to standing).",
+                 "mm", 1.45},
                 {"table2",
                  "Table 2: orientation ranges (deg, R = Rz(γ)·Ry(β)·Rx(α), knee-frame "
-                 "labels)."},
-                {"table3", "Table 3: extended coordinate ranges under axis uncertainty (mm)."},
-                {"axis_angles", "Angles between axes (deg, as lines)."}};
+                 "labels).",
+                 "deg", 0.005},
+                {"table3", "Table 3: extended coordinate ranges under axis uncertainty (mm).", "mm",
+                 std::nan("")},
+                {"axis_angles", "Angles between axes (deg, as lines).", "deg", 0.01}};
   std::vector<std::string> notes;
   for (const auto& spec : tables) {
     std::vector<std::vector<std::string>> rows;
@@ -27,16 +37,26 @@ void render_ankle_workspace(const SectionContext& ctx) {
     for (const auto r : w.where("table", spec.table)) {
       const double dmin = w.number(r, "min") - w.number(r, "seed_min");
       const double dmax = w.number(r, "max") - w.number(r, "seed_max");
-      worst = std::max({worst, std::abs(dmin), std::abs(dmax)});
+      // A NaN difference is never within tolerance: it sticks.
+      worst = std::isnan(worst) || std::isnan(dmin) || std::isnan(dmax)
+                  ? std::nan("")
+                  : std::max({worst, std::abs(dmin), std::abs(dmax)});
       rows.push_back({w.at(r, "quantity"), fmt(w.number(r, "min"), 4),
                       fmt(w.number(r, "seed_min"), 4), fmt(dmin, 2), fmt(w.number(r, "max"), 4),
                       fmt(w.number(r, "seed_max"), 4), fmt(dmax, 2)});
     }
     ctx.doc.table({"quantity", "min", "seed min", "Δ", "max", "seed max", "Δ"}, rows, spec.caption);
-    notes.push_back(
-        std::string(spec.table) + ": largest difference from the seed " + fmt(worst, 3) + " " +
-        (std::string(spec.table) == "table1" || std::string(spec.table) == "table3" ? "mm"
-                                                                                    : "deg"));
+    const std::string largest = "largest difference from the seed " + fmt(worst, 3) + " " +
+                                spec.unit;
+    if (std::isnan(spec.tolerance)) {
+      notes.push_back(std::string(spec.table) + ": " + largest);
+    } else if (!rows.empty() && worst <= spec.tolerance) {
+      notes.push_back(std::string(spec.table) + ": reproduced, " + largest + " (tolerance " +
+                      fmt(spec.tolerance, 3) + " " + spec.unit + ")");
+    } else {
+      notes.push_back(std::string(spec.table) + ": NOT reproduced, " + largest +
+                      " exceeds the tolerance " + fmt(spec.tolerance, 3) + " " + spec.unit);
+    }
   }
   const Table s = Table::read(ctx.dir / "surface.csv");
   std::ostringstream data;
@@ -63,11 +83,9 @@ void render_ankle_workspace(const SectionContext& ctx) {
   }
   ctx.doc.heading(3, "Finding");
   notes.push_back(
-      "Tables 1, 2 and the axis angles are reproduced by the Dul & Johnson-derived model "
-      "(KINEMATICS.md 1.2-1.3: Table 2 within its rounding, Table 1 within ~1.4 mm). Table 3 is "
-      "not reproducible: the seed gives neither the uncertainty intervals nor which parameters "
-      "vary, and its Y range does not even contain its own Table 1 range; our numbers use "
-      "Isman & Inman ±1 SD on the axis directions.");
+      "Table 3 is not reproducible: the seed gives neither the uncertainty intervals nor which "
+      "parameters vary, and its Y range does not even contain its own Table 1 range; our numbers "
+      "use Isman & Inman ±1 SD on the axis directions.");
   ctx.doc.bullets(notes);
 }
 

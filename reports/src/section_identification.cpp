@@ -1,8 +1,8 @@
 // Report sections of identification-simulated (Fig. 5) and identification-experimental (Fig. 6).
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
+#include "rank_correlation.hpp"
 #include "sections.hpp"
 
 namespace arcid::reports {
@@ -114,21 +114,12 @@ void render_observability(const SectionContext& ctx) {
   };
   const SetResult max_o4 = best([](const auto& a, const auto& b) { return a.o4 > b.o4; });
   const SetResult min_error = best([](const auto& a, const auto& b) { return a.angle < b.angle; });
-  const auto ranks = [&](auto key) {
-    std::vector<std::size_t> order(sets.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return key(sets[a]) < key(sets[b]); });
-    std::vector<double> rank(sets.size());
-    for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<double>(k);
-    return rank;
-  };
-  const auto o4_rank = ranks([](const SetResult& x) { return x.o4; });
-  const auto angle_rank = ranks([](const SetResult& x) { return x.angle; });
-  double d2 = 0.0;
-  for (std::size_t k = 0; k < sets.size(); ++k) d2 += std::pow(o4_rank[k] - angle_rank[k], 2);
-  const double n = static_cast<double>(sets.size());
-  const double spearman = 1.0 - 6.0 * d2 / (n * (n * n - 1.0));
+  std::vector<double> o4s, angles;
+  for (const SetResult& x : sets) {
+    o4s.push_back(x.o4);
+    angles.push_back(x.angle);
+  }
+  const double spearman = spearman_rho(o4s, angles);
   std::vector<std::string> findings{
       std::string("Plane fit Jacobian: ") +
           (plane_rank3 ? "rank 3 of 4 for every pose set: only the 4th singular value vanishes "
@@ -149,7 +140,10 @@ void render_observability(const SectionContext& ctx) {
         fmt(equal->o4) + " vs " + fmt(clustered->o4) + ", median axis error " + fmt(equal->angle) +
         "° vs " + fmt(clustered->angle) + "°. ";
     if (clustered->o4 > equal->o4) {
-      const auto equal_rank = sets.size() - static_cast<std::size_t>(o4_rank[equal - sets.begin()]);
+      // 1 = the largest O4 (ties share the better place).
+      const auto equal_rank = 1 + static_cast<std::size_t>(std::count_if(
+                                      sets.begin(), sets.end(),
+                                      [&](const SetResult& x) { return x.o4 > equal->o4; }));
       text +=
           "The seed's statement that many EQUALLY DISTRIBUTED points maximise O is not "
           "reproduced: for a fixed range and count, poses pushed to the ends of the range give "

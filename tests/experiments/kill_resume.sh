@@ -14,6 +14,7 @@ RANDOM=2026  # fixed seed: the kill points are pseudo-random but reproducible
 # Sleeps a pseudo-random 5..95 % of the reference run's duration.
 random_sleep() { sleep "$(printf '0.%06d' $(( duration_us * (RANDOM % 91 + 5) / 100 )))"; }
 [ "$duration_us" -lt 1000000 ] || random_sleep() { sleep "0.$((RANDOM % 9 + 1))"; }
+partial=0
 for attempt in 1 2 3 4; do
   out="$work/kill$attempt"
   "$arcid" "${args[@]}" --out "$out" 2>/dev/null &
@@ -21,7 +22,26 @@ for attempt in 1 2 3 4; do
   random_sleep
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
-  "$arcid" "${args[@]}" --out "$out" --resume 2>/dev/null
+  # A kill that left a partial run: saved units, no manifest; the resume must reuse them.
+  saved=$(find "$out/.units" -name 'unit-*.bin' 2>/dev/null | wc -l)
+  if [ ! -f "$out/manifest.json" ] && [ "$saved" -gt 0 ]; then
+    partial=$((partial + 1))
+    # Resuming with another seed or method list refuses the units (exit 2, says what differs).
+    rc=0
+    "$arcid" "${args[@]/#11/12}" --out "$out" --resume >/dev/null 2>"$work/refused.err" || rc=$?
+    [ "$rc" -eq 2 ] && grep -q "seed 11 there, 12 here" "$work/refused.err" ||
+      { echo "resume with another seed: exit $rc"; cat "$work/refused.err"; exit 1; }
+    rc=0
+    "$arcid" "${args[@]/%hyper,kasa,taubin/hyper,kasa}" --out "$out" --resume >/dev/null \
+      2>"$work/refused.err" || rc=$?
+    [ "$rc" -eq 2 ] && grep -q "methods" "$work/refused.err" ||
+      { echo "resume with other methods: exit $rc"; cat "$work/refused.err"; exit 1; }
+  fi
+  "$arcid" "${args[@]}" --out "$out" --resume 2>"$work/resume.err"
+  if [ "$saved" -gt 0 ]; then
+    reused=$(sed -n 's/.*: \([0-9]*\) of [0-9]* work units reused.*/\1/p' "$work/resume.err")
+    [ "${reused:-0}" -ge "$saved" ] || { echo "resume reused ${reused:-no} of $saved saved units"; exit 1; }
+  fi
   cmp "$work/ref/trials.csv" "$out/trials.csv"
   cmp "$work/ref/summary.csv" "$out/summary.csv"
   [ ! -d "$out/.units" ] || { echo "unit files left behind in $out"; exit 1; }
@@ -42,4 +62,5 @@ fi  # rc 0: the run finished before the signal arrived
 "$arcid" "${args[@]}" --out "$out" --resume 2>/dev/null
 cmp "$work/ref/trials.csv" "$out/trials.csv"
 cmp "$work/ref/summary.csv" "$out/summary.csv"
+[ "$partial" -gt 0 ] || { echo "no kill left a partial run to resume"; exit 1; }
 echo "kill/resume: byte-identical"

@@ -104,7 +104,9 @@ TEST(Runner, StopAndResumeLoseNoTrialAndCountNoneTwice) {
   EXPECT_THROW(run_trials(study, 200, cfg, fn), RunInterrupted);
   clear_stop_request();
   std::size_t saved = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / ".units")) ++saved;
+  for (const auto& e : fs::directory_iterator(dir / ".units")) {
+    saved += e.path().extension() == ".bin" ? 1 : 0;
+  }
   EXPECT_GT(saved, 0u);
   EXPECT_LT(saved, 2u * 13u);  // 200 trials / 16 per unit = 13 units per scenario
   calls = 0;
@@ -114,6 +116,56 @@ TEST(Runner, StopAndResumeLoseNoTrialAndCountNoneTwice) {
   EXPECT_LT(calls.load(), 2 * 200);  // the saved units were not recomputed
   EXPECT_EQ(summary_csv(study, summarize(resumed, 2, 3, 1)),
             summary_csv(study, summarize(reference, 2, 3, 1)));
+  fs::remove_all(dir);
+}
+
+// What a resume with one setting changed is told (the message of std::invalid_argument).
+std::string resume_refusal(const fs::path& dir, const Study& study, std::int64_t trials,
+                           std::uint64_t seed) {
+  RunConfig cfg;
+  cfg.out = dir;
+  cfg.seed = seed;
+  cfg.progress = false;
+  cfg.checkpoint = true;
+  cfg.resume = true;
+  try {
+    run_trials(study, trials, cfg, [](int, std::int64_t, std::span<TrialRecord>) {});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Runner, ResumeRefusesTheUnitsOfAnotherRun) {
+  const Study study = toy_study();
+  const fs::path dir = fs::temp_directory_path() / ("arcid_refuse_" + std::to_string(::getpid()));
+  RunConfig cfg;
+  cfg.out = dir;
+  cfg.seed = 42;
+  cfg.progress = false;
+  cfg.checkpoint = true;
+  int calls = 0;
+  const auto interrupt_after_one_unit = [&](int, std::int64_t, std::span<TrialRecord> out) {
+    if (++calls == cfg.unit_size) request_stop();
+    for (auto& r : out) r.failed = true;
+  };
+  cfg.threads = 1;
+  EXPECT_THROW(run_trials(study, 200, cfg, interrupt_after_one_unit), RunInterrupted);
+  clear_stop_request();
+  ASSERT_TRUE(fs::exists(dir / ".units" / "run.json"));
+  EXPECT_NE(resume_refusal(dir, study, 200, 43).find("seed 42 there, 43 here"), std::string::npos);
+  EXPECT_NE(resume_refusal(dir, study, 100, 42).find("trials 200 there, 100 here"),
+            std::string::npos);
+  Study fewer = study;
+  fewer.methods.pop_back();
+  const std::string methods = resume_refusal(dir, fewer, 200, 42);
+  EXPECT_NE(methods.find("methods"), std::string::npos) << methods;
+  EXPECT_EQ(methods.find("seed"), std::string::npos) << methods;  // only what differs is named
+  Study renamed = study;
+  renamed.scenarios[1].name = "c";
+  EXPECT_NE(resume_refusal(dir, renamed, 200, 42).find("scenarios"), std::string::npos);
+  // The refused resumes left the saved run alone: the same arguments still resume it.
+  EXPECT_EQ(resume_refusal(dir, study, 200, 42), "");
   fs::remove_all(dir);
 }
 

@@ -2,6 +2,9 @@
 // and its singularity report is consistent with det J_q.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -106,6 +109,66 @@ TEST(RobotDesign, ConstrainedSpeedOfKinematicsNotes) {
   g.stj_reading = StjReading::elevation;
   const DesignCheck c = run_design_check(g);
   EXPECT_NEAR(c.constrained_min_actuator_speed, 2.53, 0.005);
+}
+
+TEST(RobotDesign, NonSingularWorkspaceGivesTheGridMaximumForce) {
+  // Plantarflexion only (θ_dp −40…−20°, θ_ie −5…5°) stays on one side of the singular curve
+  // (it crosses θ_ie = 0 at θ_dp > 0 for every setting): det J_q keeps one sign, and the
+  // constrained force is the grid maximum of max_i ‖column i of J_q⁻¹‖ · 200 N·m, recomputed
+  // here from J_q itself.
+  const RobotGeometry g = seed_robot_geometry();
+  DesignCheckOptions o;
+  o.workspace.theta_dp_deg = {-40.0, -20.0};
+  o.workspace.theta_ie_deg = {-5.0, 5.0};
+  const DesignCheck c = run_design_check(g, o);
+  EXPECT_EQ(c.poses, 21 * 11 * 9);
+  EXPECT_FALSE(c.singular_inside_workspace);
+  ASSERT_TRUE(std::isfinite(c.constrained_min_actuator_force));
+  double force = 0.0;
+  bool positive = false, negative = false;
+  for (double d1 : {g.d1_range.lo, g.d1_mean, g.d1_range.hi}) {
+    for (double d2 : {g.d2_range.lo, g.d2_mean, g.d2_range.hi}) {
+      const RobotGeometry gs = with_settings(g, d1, d2);
+      for (int a = -40; a <= -20; ++a) {
+        for (int e = -5; e <= 5; ++e) {
+          const Eigen::Matrix2d jq =
+              robot_state(gs, Eigen::Vector2d(a * kDegree, e * kDegree)).constrained_jacobian;
+          positive = positive || jq.determinant() > 0;
+          negative = negative || jq.determinant() < 0;
+          force = std::max(force, 200.0 * jq.inverse().colwise().norm().maxCoeff());
+        }
+      }
+    }
+  }
+  EXPECT_NE(positive, negative);
+  EXPECT_NEAR(c.constrained_min_actuator_force, force, 1e-9 * force);
+  EXPECT_EQ(c.constrained_min_actuator_force, c.grid_max_actuator_force);
+  // ≈ 13.6 kN: far above the seed's 675 N even where the workspace is not singular.
+  EXPECT_NEAR(c.constrained_min_actuator_force, 13.6e3, 0.05e3);
+  for (const SettingSingularity& s : c.settings) {
+    EXPECT_FALSE(s.sign_change);
+    EXPECT_TRUE(s.crossing_theta_dp_deg.empty());
+    EXPECT_GT(s.min_sigma, 0.0);
+  }
+  // The same check scaled: force ∝ torque, speed ∝ angular velocity.
+  o.requirements = {100.0, 5.0};
+  const DesignCheck half = run_design_check(g, o);
+  EXPECT_DOUBLE_EQ(half.constrained_min_actuator_force, 0.5 * c.constrained_min_actuator_force);
+  EXPECT_DOUBLE_EQ(half.constrained_min_actuator_speed, 0.5 * c.constrained_min_actuator_speed);
+  EXPECT_DOUBLE_EQ(half.seed_min_actuator_speed, 0.5 * c.seed_min_actuator_speed);
+  EXPECT_DOUBLE_EQ(half.seed_min_actuator_force, 0.5 * c.seed_min_actuator_force);
+}
+
+TEST(RobotDesign, LegLengthRangeAgainstTheSeeds) {
+  // The grid's range, pinned to what it computes (1e-4 m: the 1° vs 2° grid agreement). The seed
+  // prints [0.31, 0.56] m; the model's range differs from it (LEG_LO_DIFF, LEG_HI_DIFF), which
+  // docs/testing.md states: the seed's geometry table does not reproduce its own range.
+  const DesignCheck c = run_design_check(seed_robot_geometry());
+  const SeedDesignValues seed;
+  EXPECT_NEAR(c.leg_length.lo, LEG_LO, 1e-4);
+  EXPECT_NEAR(c.leg_length.hi, LEG_HI, 1e-4);
+  EXPECT_NEAR(c.leg_length.lo - seed.leg_length.lo, LEG_LO_DIFF, 1e-3);
+  EXPECT_NEAR(c.leg_length.hi - seed.leg_length.hi, LEG_HI_DIFF, 1e-3);
 }
 
 }  // namespace

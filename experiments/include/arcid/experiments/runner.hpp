@@ -9,7 +9,9 @@
 // size, independent of threads and ranks). With checkpointing on, each finished unit is written
 // atomically to <out>/.units/; `resume` reuses every valid unit file found there, so a killed run
 // finishes with no trial lost or counted twice and the final files are byte-identical to an
-// uninterrupted run. The same files let several processes (MPI ranks) share a run: rank r
+// uninterrupted run. <out>/.units/run.json records the run's identity (experiment, trials, seed,
+// unit size, scenarios, methods, extra metrics): a resume with any of them different throws
+// std::invalid_argument naming what differs, instead of mixing two runs. The same files let several processes (MPI ranks) share a run: rank r
 // computes the units u with u mod size = r, and after a barrier every rank can read all units.
 #pragma once
 
