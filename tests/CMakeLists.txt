@@ -2,7 +2,7 @@ include(ArcidTesting)
 find_package(Boost 1.74 REQUIRED COMPONENTS random)
 find_package(Threads REQUIRED)
 
-add_library(arcid_test_support STATIC support/arcs.cpp support/arcs3.cpp)
+add_library(arcid_test_support STATIC support/arcs.cpp support/arcs3.cpp support/csv_rows.cpp)
 target_include_directories(arcid_test_support PUBLIC support)
 target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest::gtest)
 arcid_set_warnings(arcid_test_support)
@@ -37,7 +37,7 @@ add_subdirectory(apps)
 add_subdirectory(install)
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
-          experiments/test_summary_columns.cpp
+          experiments/test_summary_columns.cpp experiments/test_study_kcr.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp

@@ -4,46 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "arcid/experiments/runner.hpp"
+#include "csv_rows.hpp"
 
 namespace arcid::exp {
 namespace {
 
-// The CSV's rows as column name → value text.
-std::vector<std::map<std::string, std::string>> parse_csv(const std::string& text) {
-  std::istringstream in(text);
-  const auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::istringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    return cells;
-  };
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-double number(const std::map<std::string, std::string>& row, const std::string& column) {
-  const auto it = row.find(column);
-  if (it == row.end()) {
-    ADD_FAILURE() << "no column " << column;
-    return std::nan("");
-  }
-  return std::stod(it->second);
-}
+using test::csv_number;
+using test::parse_csv_rows;
 
 // Three kept trials and one failed trial whose huge values would show in any column they entered.
 std::vector<TrialRecord> hand_made_records(int n_kcr) {
@@ -82,24 +53,24 @@ TEST(SummaryColumns, EveryNonMedianColumnOfHandMadeRecords) {
         std::vector<std::string>{"p0", "p1", "p2", "p3", "p4", "p5"}}) {
     const Study study = one_cell_study(params);
     const int dof = static_cast<int>(params.size());
-    const auto rows = parse_csv(summary_csv(study, summarize(hand_made_records(dof), 1, 1, 0)));
+    const auto rows = parse_csv_rows(summary_csv(study, summarize(hand_made_records(dof), 1, 1, 0)));
     ASSERT_EQ(rows.size(), 1u);
     const auto& row = rows[0];
-    EXPECT_EQ(number(row, "trials"), 4);
-    EXPECT_EQ(number(row, "failures"), 1);
-    EXPECT_DOUBLE_EQ(number(row, "failure_rate"), 0.25);
-    EXPECT_DOUBLE_EQ(number(row, "mean_iterations"), (1 + 2 + 3 + 10) / 4.0);  // every trial
-    EXPECT_DOUBLE_EQ(number(row, "rmse_center"), std::sqrt((9.0 + 16.0 + 144.0) / 3.0));
-    EXPECT_DOUBLE_EQ(number(row, "bias_radius"), 1.0);
-    EXPECT_DOUBLE_EQ(number(row, "se_bias_radius"), 3.0 / std::sqrt(3.0));
+    EXPECT_EQ(csv_number(row, "trials"), 4);
+    EXPECT_EQ(csv_number(row, "failures"), 1);
+    EXPECT_DOUBLE_EQ(csv_number(row, "failure_rate"), 0.25);
+    EXPECT_DOUBLE_EQ(csv_number(row, "mean_iterations"), (1 + 2 + 3 + 10) / 4.0);  // every trial
+    EXPECT_DOUBLE_EQ(csv_number(row, "rmse_center"), std::sqrt((9.0 + 16.0 + 144.0) / 3.0));
+    EXPECT_DOUBLE_EQ(csv_number(row, "bias_radius"), 1.0);
+    EXPECT_DOUBLE_EQ(csv_number(row, "se_bias_radius"), 3.0 / std::sqrt(3.0));
     // q has one degree of freedom per KCR parameter: its mean is divided by dof.
-    EXPECT_EQ(number(row, "q_dof"), dof);
-    EXPECT_DOUBLE_EQ(number(row, "q_mean_ratio"), 5.0 / dof);
-    EXPECT_DOUBLE_EQ(number(row, "se_q_mean_ratio"), std::sqrt(13.0) / std::sqrt(3.0) / dof);
+    EXPECT_EQ(csv_number(row, "q_dof"), dof);
+    EXPECT_DOUBLE_EQ(csv_number(row, "q_mean_ratio"), 5.0 / dof);
+    EXPECT_DOUBLE_EQ(csv_number(row, "se_q_mean_ratio"), std::sqrt(13.0) / std::sqrt(3.0) / dof);
     for (int k = 0; k < dof; ++k) {
       const std::string p = params[static_cast<std::size_t>(k)];
-      EXPECT_DOUBLE_EQ(number(row, "mse_kcr_" + p), 2.0 * (k + 1)) << p;
-      EXPECT_DOUBLE_EQ(number(row, "se_mse_kcr_" + p), (k + 1) / std::sqrt(3.0)) << p;
+      EXPECT_DOUBLE_EQ(csv_number(row, "mse_kcr_" + p), 2.0 * (k + 1)) << p;
+      EXPECT_DOUBLE_EQ(csv_number(row, "se_mse_kcr_" + p), (k + 1) / std::sqrt(3.0)) << p;
     }
   }
 }
@@ -119,14 +90,14 @@ TEST(SummaryColumns, CellsKeepTheirOwnScenarioAndMethod) {
       records.push_back(r);
     }
   }
-  const auto rows = parse_csv(summary_csv(study, summarize(records, 2, 2, 0)));
+  const auto rows = parse_csv_rows(summary_csv(study, summarize(records, 2, 2, 0)));
   ASSERT_EQ(rows.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
     const int s = static_cast<int>(k / 2), m = static_cast<int>(k % 2);
     EXPECT_EQ(rows[k].at("scenario"), s == 0 ? "cell" : "other");
     EXPECT_EQ(rows[k].at("method"), m == 0 ? "m" : "n");
-    EXPECT_EQ(number(rows[k], "n_points"), s == 0 ? 10 : 20);
-    EXPECT_DOUBLE_EQ(number(rows[k], "bias_radius"), 10.0 * s + m);
+    EXPECT_EQ(csv_number(rows[k], "n_points"), s == 0 ? 10 : 20);
+    EXPECT_DOUBLE_EQ(csv_number(rows[k], "bias_radius"), 10.0 * s + m);
   }
 }
 

@@ -3,11 +3,13 @@
 // intersecting axes, and the uncertainty estimate against a seeded Monte Carlo.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <boost/random/mersenne_twister.hpp>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arcid/fitters/axis.hpp"
@@ -171,41 +173,90 @@ TEST(IdentifyTwoAxes, FailedArcIsReported) {
   EXPECT_EQ(identify_two_axes(line, ie).summary.status, FitStatus::degenerate_input);
 }
 
-// The linearised standard deviations match the spread over seeded noisy repetitions. 400 trials
-// estimate an SD to ±3.5% (1σ, √(1/2N)); the linearisation is accurate to O(σ/R) ≈ 1e-3 here;
-// a ±20% band is a >5σ check that still catches a wrong factor (e.g. √2, or σ² for σ).
-TEST(IdentifyTwoAxes, UncertaintyMatchesMonteCarlo) {
+// Every reported standard deviation (each axis's direction and point, the angle and distance
+// between the axes, every D-H entry) matches the spread over seeded noisy repetitions of the same
+// protocol. An SD estimated from N trials has relative standard error 1/√(2(N−1)) (3.5 % at
+// N = 400; the rms over two tilt components is tighter); the linearisation is accurate to
+// O(σ/R) ≈ 1e-3 here. ±20 % is then a >5σ band that still catches a wrong covariance entry
+// (centre variance read for a tilt: mm² for rad²), a wrong factor (√2), or σ² for σ.
+TEST(IdentifyTwoAxes, EveryUncertaintyMatchesMonteCarlo) {
   const Chain2R c = ankle_like_chain();
   const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 66);
   const Eigen::Matrix3Xd ie = c.arc(false, -20 * kDeg, 20 * kDeg, 41);
   const double sigma = 0.4;  // mm (KINEMATICS.md §4.2, the digitizer reading)
   const std::uint64_t seed = test::seed_for("UncertaintyMatchesMonteCarlo");
   constexpr int kTrials = 400;
-  std::vector<double> angle, distance, a1;
-  double predicted_angle = 0, predicted_distance = 0, predicted_a1 = 0;
+  const double band = 5.0 / std::sqrt(2.0 * (kTrials - 1)) + 0.02;  // 5σ + linearisation
+  // Per reported quantity: the trials' values (vectors for directions and points) and the mean
+  // of the predicted SD.
+  std::vector<std::string> names{"uaj direction", "uaj point", "stj direction", "stj point",
+                                 "angle",         "distance",  "theta0",        "d0",
+                                 "a0",            "alpha0",    "theta1",        "d1",
+                                 "a1"};
+  std::vector<std::vector<Eigen::Vector3d>> values(names.size());
+  std::vector<double> predicted(names.size(), 0.0);
   for (int t = 0; t < kTrials; ++t) {
     // Keep the neutral point fixed (index 20) so the Monte Carlo matches the stated linearisation.
     const TwoAxisIdentification id =
         identify_two_axes(test::add_noise(dp, sigma, seed + 2 * t),
                           test::add_noise(ie, sigma, seed + 2 * t + 1), {.neutral_index = 20});
     ASSERT_EQ(id.summary.status, FitStatus::ok) << "seed " << seed << " trial " << t;
-    angle.push_back(id.angle);
-    distance.push_back(id.distance);
-    a1.push_back(id.dh[1].a);
-    predicted_angle += id.angle_sd / kTrials;
-    predicted_distance += id.distance_sd / kTrials;
-    predicted_a1 += id.dh_sd[1].a / kTrials;
+    const auto scalar = [](double v) { return Eigen::Vector3d(v, 0, 0); };
+    const std::vector<std::pair<Eigen::Vector3d, double>> row{
+        {id.uaj.axis.direction, id.uaj.direction_sd},
+        {id.uaj.axis.point, id.uaj.point_sd},
+        {id.stj.axis.direction, id.stj.direction_sd},
+        {id.stj.axis.point, id.stj.point_sd},
+        {scalar(id.angle), id.angle_sd},
+        {scalar(id.distance), id.distance_sd},
+        {scalar(id.dh[0].theta), id.dh_sd[0].theta},
+        {scalar(id.dh[0].d), id.dh_sd[0].d},
+        {scalar(id.dh[0].a), id.dh_sd[0].a},
+        {scalar(id.dh[0].alpha), id.dh_sd[0].alpha},
+        {scalar(id.dh[1].theta), id.dh_sd[1].theta},
+        {scalar(id.dh[1].d), id.dh_sd[1].d},
+        {scalar(id.dh[1].a), id.dh_sd[1].a}};
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      values[k].push_back(row[k].first);
+      predicted[k] += row[k].second / kTrials;
+    }
   }
-  auto sd = [](const std::vector<double>& v) {
-    double mean = 0, sq = 0;
-    for (const double x : v) mean += x / v.size();
-    for (const double x : v) sq += (x - mean) * (x - mean);
-    return std::sqrt(sq / (v.size() - 1));
+  // √(Σ‖v − v̄‖²/(N − 1)): for a unit direction the rms tilt (radians, small angles), for a
+  // point √trace of its covariance, for a scalar its SD.
+  const auto spread = [](const std::vector<Eigen::Vector3d>& v) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& x : v) mean += x / static_cast<double>(v.size());
+    double sq = 0;
+    for (const auto& x : v) sq += (x - mean).squaredNorm();
+    return std::sqrt(sq / static_cast<double>(v.size() - 1));
   };
   SCOPED_TRACE("seed " + std::to_string(seed));
-  EXPECT_NEAR(predicted_angle / sd(angle), 1.0, 0.2);
-  EXPECT_NEAR(predicted_distance / sd(distance), 1.0, 0.2);
-  EXPECT_NEAR(predicted_a1 / sd(a1), 1.0, 0.2);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    EXPECT_GT(predicted[k], 0.0) << names[k];
+    EXPECT_NEAR(predicted[k] / spread(values[k]), 1.0, band) << names[k];
+  }
+}
+
+// estimate_axis's covariance fields: the SDs are the stated functions of the covariance, σ̂
+// estimates the noise (2n − 6 residual degrees of freedom: relative SE 1/√(2(2n − 6)) = 2.5 % at
+// n = 400, so ±10 % is 4 SE), and the covariance is symmetric positive definite.
+TEST(EstimateAxis, CovarianceFieldsAreConsistent) {
+  const Chain2R c = ankle_like_chain();
+  const double sigma = 0.4;
+  const AxisEstimate e = estimate_axis(
+      test::add_noise(c.arc(true, -40 * kDeg, 30 * kDeg, 400), sigma, test::seed_for("Cov")));
+  ASSERT_TRUE(e.fit.summary.ok());
+  const Eigen::Matrix<double, 6, 6>& cov = e.covariance;
+  ASSERT_TRUE(cov.allFinite());
+  EXPECT_LT((cov - cov.transpose()).cwiseAbs().maxCoeff(), 1e-12 * cov.cwiseAbs().maxCoeff());
+  EXPECT_GT(cov.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), 0.0);
+  EXPECT_DOUBLE_EQ(e.point_sd, std::sqrt(cov(0, 0) + cov(1, 1) + cov(2, 2)));
+  EXPECT_DOUBLE_EQ(e.direction_sd, std::sqrt(cov(3, 3) + cov(4, 4)));
+  EXPECT_NEAR(e.noise_sigma / sigma, 1.0, 0.1);
+  // Too few points for residual degrees of freedom: NaN, not a number made up.
+  const AxisEstimate three = estimate_axis(c.arc(true, -40 * kDeg, 30 * kDeg, 3));
+  EXPECT_TRUE(std::isnan(three.direction_sd));
+  EXPECT_TRUE(std::isnan(three.point_sd));
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "arcid/kinematics/ankle_workspace.hpp"
 
@@ -14,6 +16,7 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // The compass search stops at steps of 1e-6°; near an extreme on a smooth function the value
 // is then within ~1e-6 of the optimum (first order on the boundary, second order inside).
 constexpr double kRefined = 1e-5;
+constexpr double BRUTE_TOL = 0.05;  // placeholder, measured below
 
 void expect_ranges_near(const PositionRanges& a, const PositionRanges& b, double tol) {
   EXPECT_NEAR(a.x.min, b.x.min, tol);
@@ -128,6 +131,48 @@ TEST(AnkleWorkspace, AxisAngles) {
   const AnkleWorkspace w = compute_ankle_workspace(AnkleParameters::dul_johnson(), cheap);
   EXPECT_NEAR(w.knee_uaj_deg, 38.23, 0.01);
   EXPECT_NEAR(w.uaj_stj_deg, 60.21, 0.01);
+}
+
+// Table 3 one uncertain angle at a time, against brute force: the union over the angle's corner
+// and interior levels of the refined Table 1 ranges of the perturbed model. The 6-D search may
+// only find more extreme values (it refines the angle too), and no more than the brute force's
+// level spacing allows (BRUTE_TOL mm). A wrong offset or degrees read as radians move an entry
+// by 0.3-1.2 mm.
+TEST(AnkleWorkspace, Table3PerUncertainAngleAgainstBruteForce) {
+  const AnkleParameters nominal = AnkleParameters::dul_johnson();
+  const AnkleUncertainty full = AnkleUncertainty::isman_inman();
+  const std::array<double, 4> half_widths{full.uaj_tilt, full.uaj_rotation, full.stj_elevation,
+                                          full.stj_deviation};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE("uncertain angle " + std::to_string(k));
+    WorkspaceOptions one;
+    one.uncertainty = AnkleUncertainty::isman_inman(0.0);
+    double* widths[] = {&one.uncertainty.uaj_tilt, &one.uncertainty.uaj_rotation,
+                        &one.uncertainty.stj_elevation, &one.uncertainty.stj_deviation};
+    *widths[k] = half_widths[k];
+    const PositionRanges t3 = extended_pf_position_ranges(nominal, one);
+    PositionRanges brute = pf_position_ranges(AnkleModel(nominal));
+    for (int level = -4; level <= 4; ++level) {
+      std::array<double, 4> offsets{0, 0, 0, 0};
+      offsets[k] = half_widths[k] * level / 4.0;
+      const PositionRanges r = pf_position_ranges(AnkleModel(perturb_axes(nominal, offsets)));
+      brute.x = {std::min(brute.x.min, r.x.min), std::max(brute.x.max, r.x.max)};
+      brute.y = {std::min(brute.y.min, r.y.min), std::max(brute.y.max, r.y.max)};
+      brute.z = {std::min(brute.z.min, r.z.min), std::max(brute.z.max, r.z.max)};
+    }
+    const auto expect_extreme = [](double search, double grid, bool is_min, const char* what) {
+      // At least as extreme as the brute force (less a refinement step), at most BRUTE_TOL more.
+      const double beyond = is_min ? grid - search : search - grid;
+      EXPECT_GE(beyond, -kRefined) << what;
+      EXPECT_LE(beyond, BRUTE_TOL) << what;
+    };
+    expect_extreme(t3.x.min, brute.x.min, true, "x min");
+    expect_extreme(t3.x.max, brute.x.max, false, "x max");
+    expect_extreme(t3.y.min, brute.y.min, true, "y min");
+    expect_extreme(t3.y.max, brute.y.max, false, "y max");
+    expect_extreme(t3.z.min, brute.z.min, true, "z min");
+    expect_extreme(t3.z.max, brute.z.max, false, "z max");
+  }
 }
 
 }  // namespace

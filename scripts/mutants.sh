@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# Mutation testing (on demand, not in CI). Each mutant of the catalogue below changes one line of
+# one file — an operator, a constant, a dropped term, a swapped index, an inverted condition — in
+# a scratch copy of the committed tree (build-mutants/src, from `git archive HEAD`: the worktree
+# is never touched). The scratch copy is built once (ccache makes that cheap after a build of the
+# same commit), then per mutant: apply, rebuild the named target incrementally, run the named
+# CTest subset, restore. A mutant is
+#   killed     the tests fail (or time out),
+#   survived   the tests pass: a gap in the suite, unless docs/testing.md explains it as equivalent,
+#   stillborn  it does not compile (a catalogue error: fix the mutant).
+# Usage: scripts/mutants.sh [--list] [ID ...]   (no IDs: the whole catalogue)
+# Environment: ARCID_MUTANTS_DIR (default build-mutants), ARCID_MUTANTS_JOBS (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$PWD"
+
+# id <TAB> file <TAB> build target <TAB> ctest regex <TAB> original text <TAB> mutated text.
+# The original text must occur exactly once in the file. Descriptions are the ids.
+catalogue() {
+  cat <<'CATALOGUE'
+design-sign-change-or	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	setting.sign_change = (positive && negative)	setting.sign_change = (positive || negative)
+design-seed-force-sqrt2	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	r.ankle_torque / c.a_omega_max / std::numbers::sqrt2	r.ankle_torque / c.a_omega_max * std::numbers::sqrt2
+design-leg-min-from-max	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	if (s.leg_lengths.minCoeff() < c.leg_length.lo) {	if (s.leg_lengths.maxCoeff() < c.leg_length.lo) {
+design-constrained-speed-seed	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	c.speed_ratio_max = std::max(c.speed_ratio_max, cb.speed_ratio_max);	c.speed_ratio_max = std::max(c.speed_ratio_max, seed.a_omega_max);
+design-force-ignores-singular	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	c.singular_inside_workspace ? kInf : c.grid_max_actuator_force	c.grid_max_actuator_force
+trajectory-omega-uaj-only	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	(state.passive_twists.bottomRows<3>() * qdot).norm()	(state.passive_twists.bottomRows<3>().col(0) * qdot(0)).norm()
+trajectory-too-fast-2x-bound	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	if (out.peak_angular_velocity > r.angular_velocity) {	if (out.peak_angular_velocity > 2.0 * r.angular_velocity) {
+trajectory-leg-speed-signed	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	std::max(out.peak_leg_speed, s.leg_velocities.cwiseAbs().maxCoeff())	std::max(out.peak_leg_speed, s.leg_velocities.maxCoeff())
+trajectory-rate-no-2pi	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	const double w = 2 * std::numbers::pi * s.frequency_hz;	const double w = std::numbers::pi * s.frequency_hz;
+jacobian-force-row-norm	kinematics/src/robot_jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian|Trajectory)\.	b.force_per_torque_max = std::max(inv.col(0).norm(), inv.col(1).norm());	b.force_per_torque_max = std::max(inv.row(0).norm(), inv.row(1).norm());
+jacobian-speed-min-max-swap	kinematics/src/robot_jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian)\.	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(1)));	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(0)));
+table3-stj-deviation-offset	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadPerDeg	std::atan2(v.z(), v.y()) + offsets[2] * kRadPerDeg
+table3-degrees-as-radians	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadPerDeg	std::atan2(v.z(), v.y()) + offsets[3]
+table3-uaj-rotation-sd	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	return AnkleUncertainty{4.0 * k, 7.0 * k, 9.0 * k, 11.0 * k};	return AnkleUncertainty{4.0 * k, 6.0 * k, 9.0 * k, 11.0 * k};
+table-axes-x-sign	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	return {-d.y(), d.z(), -d.x()};	return {d.y(), d.z(), -d.x()};
+rpy-yaw-swapped	kinematics/src/rotation.cpp	test_kinematics	^(RollPitchYaw|AnkleModel)\.	rpy.yaw = std::atan2(R(1, 0), R(0, 0));	rpy.yaw = std::atan2(R(0, 1), R(0, 0));
+axis-direction-sd-entry	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	std::sqrt(est.covariance(3, 3) + est.covariance(4, 4))	std::sqrt(est.covariance(2, 2) + est.covariance(3, 3))
+axis-point-sd-no-root	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	est.point_sd = std::sqrt(est.covariance.topLeftCorner<3, 3>().trace());	est.point_sd = est.covariance.topLeftCorner<3, 3>().trace();
+axis-sigma-dof	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	const Eigen::Index dof = 2 * points.cols() - 6;	const Eigen::Index dof = points.cols() - 6;
+axis-sign-rule-inverted	fitters/src/axis.cpp	test_fitters_axis	^(AxisFromCircle|IdentifyTwoAxes)\.	if (turn < 0.0) axis.direction = -axis.direction;	if (turn > 0.0) axis.direction = -axis.direction;
+hyper-constraint-4mz	fitters/src/circle2/hyper.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	N << 8.0 * Mz, 0, 0, 2,	N << 4.0 * Mz, 0, 0, 2,
+pratt-constraint-sign	fitters/src/circle2/pratt.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	-2, 0, 0, 0;	2, 0, 0, 0;
+kasa-cramer-sign	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^Circle2(Identities|Registry|SvdReference)\.	const double b = 0.5 * (m.Mvz * m.Muu - m.Muz * m.Muv) / det;	const double b = 0.5 * (m.Mvz * m.Muu + m.Muz * m.Muv) / det;
+kasa-radius-drops-mz	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^Circle2(Identities|Registry|SvdReference)\.	std::sqrt(a * a + b * b + m.Mz)	std::sqrt(a * a + b * b)
+taubin-smallest-vector	fitters/src/circle2/taubin.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	const Eigen::Vector3d w = svd.matrixV().col(2);	const Eigen::Vector3d w = svd.matrixV().col(1);
+plane-svd-normal-column	fitters/src/plane/svd.cpp	test_fitters_fit3d	^(PlaneIdentification|Fit3dRegistry|Geometric3dAccuracy)\.	k.abcd << cloud.left.col(2), 0.0;	k.abcd << cloud.left.col(1), 0.0;
+observability-o4-square	fitters/src/observability.cpp	test_fitters_fit3d	^(AnalyzeJacobian|Jacobians|PoseSelection)\.	out.o4 = sigma_p * sigma_p / sigma1;	out.o4 = sigma_p / sigma1;
+observability-o5-harmonic	fitters/src/observability.cpp	test_fitters_fit3d	^(AnalyzeJacobian|Jacobians|PoseSelection)\.	out.o5 = 1.0 / nonzero.cwiseInverse().sum();	out.o5 = 1.0 / nonzero.sum();
+core-residual-radius-sign	core/src/residuals.cpp	test_core	^Residuals\.	.colwise().norm().transpose().array() - circle.radius;	.colwise().norm().transpose().array() + circle.radius;
+core-rms-mean	core/src/residuals.cpp	test_core	^Residuals\.	return std::sqrt(residuals.squaredNorm() / static_cast<double>(residuals.size()));	return std::sqrt(residuals.squaredNorm() / static_cast<double>(residuals.size() - 1));
+core-angle-between-lines-abs	core/src/lines.cpp	test_core	^(CommonNormal|DhFromLines)\.	return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));	return std::atan2(u.cross(v).norm(), u.dot(v));
+core-common-normal-foot	core/src/lines.cpp	test_core	^(CommonNormal|DhFromLines)\.	const double t = (b * d - e) / denom;	const double t = (b * d + e) / denom;
+stats-se-mean-dof	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	s.se_mean = n > 1 ? std::sqrt(dev_sq / (dn - 1.0) / dn) : nan;	s.se_mean = n > 1 ? std::sqrt(dev_sq / dn / dn) : nan;
+stats-rms-mean	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	s.rms = std::sqrt(sum_sq / dn);	s.rms = std::sqrt(sum_sq / (dn - 1.0));
+stats-chi2-median-3	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	return 2.365974;	return 2.5;
+summary-q-mean-no-dof	experiments/src/runner.cpp	test_experiments	^(Summarize|SummaryColumns|Runner)\.	t.add(r.q.mean / study.q_dof()).add(r.q.se_mean / study.q_dof());	t.add(r.q.mean).add(r.q.se_mean / study.q_dof());
+summary-se-q-mean-no-dof	experiments/src/runner.cpp	test_experiments	^(Summarize|SummaryColumns|Runner)\.	t.add(r.q.mean / study.q_dof()).add(r.q.se_mean / study.q_dof());	t.add(r.q.mean / study.q_dof()).add(r.q.se_mean);
+summary-mse-kcr-parameter-0	experiments/src/runner.cpp	test_experiments	^(Summarize|SummaryColumns|Runner)\.	t.add(r.kcr_ratio[k].mean).add(r.kcr_ratio[k].se_mean);	t.add(r.kcr_ratio[0].mean).add(r.kcr_ratio[k].se_mean);
+summary-rmse-is-median	experiments/src/runner.cpp	test_experiments	^(Summarize|SummaryColumns|Runner)\.	t.add(r.center_error.rms);	t.add(r.center_error.median);
+summary-bias-se-of-abs	experiments/src/runner.cpp	test_experiments	^(Summarize|SummaryColumns|Runner)\.	t.add(r.radius_error.mean).add(r.radius_error.se_mean)	t.add(r.radius_error.mean).add(r.abs_radius_error.se_mean)
+records-failed-kept	experiments/src/records.cpp	test_experiments	^(Summarize|SummaryColumns)\.	if (r.failed) {	if (r.failed && false) {
+records-mean-iterations-kept-only	experiments/src/records.cpp	test_experiments	^(Summarize|SummaryColumns)\.	row.mean_iterations = c.iterations / c.trials;	row.mean_iterations = c.iterations / (c.trials - c.failures);
+kcr-ratio-first-diagonal	experiments/src/kcr.cpp	test_experiments	^(Kcr2|Kcr3)\.	r.kcr_ratio[static_cast<std::size_t>(k)] = e[k] * e[k] / K(k, k);	r.kcr_ratio[static_cast<std::size_t>(k)] = e[k] * e[k] / K(0, 0);
+kcr-arc-cross-term-sign	experiments/src/kcr.cpp	test_experiments	^(Kcr2|Kcr3)\.	K(0, 2) = K(2, 0) = -scale * c1 / det;	K(0, 2) = K(2, 0) = scale * c1 / det;
+resume-accepts-other-run	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!differences.empty()) {	if (differences.empty() && false) {
+resume-ignores-fingerprint	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!get(in, pos, fp) || fp != fingerprint || !get(in, pos, count)	if (!get(in, pos, fp) || !get(in, pos, count)
+judge-ignores-radius	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	std::abs(v.radius_error) <= t.radius_tolerance;	true;
+judge-ignores-normal	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	v.normal_error <= t.normal_tolerance;	true;
+study-failure-rule-100r	experiments/src/circle2_study.cpp	test_experiments	^StudyKcr\.	fit.circle.radius > 10.0 * t.truth.radius	fit.circle.radius > 100.0 * t.truth.radius
+report-ankle-reproduced-always	reports/src/section_ankle_workspace.cpp	arcid	^reports\.ankle_finding$	} else if (!rows.empty() && worst <= spec.tolerance) {	} else if (!rows.empty()) {
+report-ankle-tolerance-10x	reports/src/section_ankle_workspace.cpp	arcid	^reports\.ankle_finding$	"mm", 1.45},	"mm", 14.5},
+report-spearman-no-mid-rank	reports/src/rank_correlation.cpp	test_reports	^RankCorrelation\.	const double mean_rank = 0.5 * static_cast<double>(first + 1 + last);	const double mean_rank = static_cast<double>(first + 1);
+report-spearman-unnormalised	reports/src/rank_correlation.cpp	test_reports	^RankCorrelation\.	return sxy / std::sqrt(sxx * syy);	return sxy / sxx;
+CATALOGUE
+}
+
+if [ "${1:-}" = "--list" ]; then
+  catalogue | cut -f1,2,4
+  exit 0
+fi
+
+work="$root/${ARCID_MUTANTS_DIR:-build-mutants}"
+src="$work/src"
+build="$src/build"
+jobs="${ARCID_MUTANTS_JOBS:-2}"
+# The scratch copy is the committed tree: uncommitted changes are not mutation-tested.
+rm -rf "$src"
+mkdir -p "$src"
+git archive HEAD | tar -x -C "$src"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DARCID_BUILD_BENCH=OFF \
+  "${launcher[@]}" >"$work/configure.log"
+echo "mutants: building the unmutated scratch copy ($(git rev-parse --short HEAD))"
+cmake --build "$build" -j "$jobs" >"$work/build.log" 2>&1 || { tail -20 "$work/build.log"; exit 1; }
+
+selected=("$@")
+killed=0 survived=0 stillborn=0 total=0
+survivors=()
+while IFS=$'\t' read -r id file target regex original mutated; do
+  if [ "${#selected[@]}" -gt 0 ] && [[ ! " ${selected[*]} " =~ " $id " ]]; then continue; fi
+  total=$((total + 1))
+  path="$src/$file"
+  cp "$path" "$work/original"
+  # Apply: the original text must occur exactly once.
+  if ! ORIGINAL="$original" MUTATED="$mutated" python3 - "$path" <<'PY'
+import os, sys
+path = sys.argv[1]
+text = open(path, encoding="utf-8").read()
+old, new = os.environ["ORIGINAL"], os.environ["MUTATED"]
+if text.count(old) != 1:
+    sys.exit(f"{text.count(old)} occurrences of the original text")
+open(path, "w", encoding="utf-8").write(text.replace(old, new))
+PY
+  then
+    printf '%-36s NOT APPLIED (%s)\n' "$id" "$file"
+    stillborn=$((stillborn + 1))
+    continue
+  fi
+  start=$(date +%s)
+  if ! cmake --build "$build" -j "$jobs" --target "$target" >"$work/$id.build.log" 2>&1; then
+    verdict="stillborn"
+    stillborn=$((stillborn + 1))
+  elif (cd "$build" && ctest -R "$regex" --no-tests=error --timeout 300 -j "$jobs" \
+          >"$work/$id.test.log" 2>&1); then
+    verdict="SURVIVED"
+    survived=$((survived + 1))
+    survivors+=("$id")
+  else
+    verdict="killed"
+    killed=$((killed + 1))
+  fi
+  cp "$work/original" "$path"
+  printf '%-36s %-9s %4ss  %s\n' "$id" "$verdict" "$(($(date +%s) - start))" "$file"
+done < <(catalogue)
+# Leave the scratch build unmutated.
+cmake --build "$build" -j "$jobs" >/dev/null 2>&1 || true
+echo "mutants: $total run, $killed killed, $survived survived, $stillborn stillborn ($(date -u +%F))"
+[ "${#survivors[@]}" -eq 0 ] || echo "survivors: ${survivors[*]}"
