@@ -28,7 +28,8 @@ foreach(entry IN LISTS ARCID_FUZZ_TARGETS)
     add_test(NAME fuzz.${name}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${name}>
               ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${runs})
-    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 600
-      PASS_REGULAR_EXPRESSION "Done [0-9]+ runs")
+    # No PASS_REGULAR_EXPRESSION: it would make CTest ignore the exit code (a leak reported after
+    # the completion line would pass); run_fuzz.sh requires both.
+    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 600)
   endif()
 endforeach()

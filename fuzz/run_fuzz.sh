@@ -8,12 +8,19 @@ set -euo pipefail
 target="$1" seeds="$2" runs="$3"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
+rc=0
 "$target" -seed=1 -runs="$runs" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
-  -artifact_prefix="$scratch/" "$scratch" "$seeds" 2>&1 | tail -n 30
-status="${PIPESTATUS[0]}"
-if [ "$status" -ne 0 ]; then
-  for crash in "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-*; do
+  -artifact_prefix="$scratch/" "$scratch" "$seeds" >"$scratch/log" 2>&1 || rc=$?
+tail -n 30 "$scratch/log"
+# The pass rule is the fuzzer's exit code (a crash, a timeout, a leak at exit or a sanitizer
+# report is non-zero) AND its completion line; CTest then honours this script's exit code.
+if [ "$rc" -eq 0 ] && ! grep -Eq "^Done [0-9]+ runs" "$scratch/log"; then
+  echo "fuzzer exited 0 without completing its runs"
+  rc=1
+fi
+if [ "$rc" -ne 0 ]; then
+  for crash in "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-* "$scratch"/leak-*; do
     [ -e "$crash" ] && { echo "failing input ($crash), base64:"; base64 "$crash"; }
   done
-  exit "$status"
+  exit "$rc"
 fi

@@ -63,6 +63,10 @@ if(ARCID_WITH_MPI)
   set_tests_properties(experiments.mpi_two_ranks PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+# The fuzz targets' pass rule (fuzz/run_fuzz.sh), with stand-in fuzzers: runs in every build.
+add_test(NAME fuzz.pass_rule
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/check_pass_rule.sh
+          ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh)
 add_test(NAME reports.ankle_finding
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_ankle_finding.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture/ankle-workspace)
