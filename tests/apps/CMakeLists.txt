@@ -111,3 +111,4 @@ arcid_cli_test(identify_missing_option ARGS identify --dp ${FIXTURES}/ankle_dp.c
 arcid_cli_test(identify_bad_neutral
   ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 99
   EXIT 2 STDERR "neutral-index")
+include(${CMAKE_CURRENT_SOURCE_DIR}/json_contract.cmake)

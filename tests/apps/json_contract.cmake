@@ -1,0 +1,55 @@
+# CLI contract tests on numbers parsed from the JSON output (check_json.py), on fixtures whose
+# coordinates differ (a swapped x/y or a dropped component shows), and a test for each public
+# option that had none. Included from tests/apps/CMakeLists.txt.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(JSON_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_json.py)
+
+function(arcid_json_test name)
+  cmake_parse_arguments(J "" "EXIT;STREAM" "ARGS;CHECKS" ${ARGN})
+  set(stream)
+  if(J_STREAM)
+    set(stream --stream ${J_STREAM})
+  endif()
+  add_test(NAME cli.json.${name}
+    COMMAND ${Python3_EXECUTABLE} ${JSON_CHECK} ${J_EXIT} ${stream} ${J_CHECKS}
+            -- $<TARGET_FILE:arcid> ${J_ARGS})
+endfunction()
+
+# Exact circle of centre (1, −2), radius 5 through six lattice points: every method recovers it
+# to rounding (1e-12 is ~1e4 ulp of the coordinates).
+foreach(method hyper kasa taubin pratt riemann lm trust-region chernov-lesort karimaki)
+  arcid_json_test(fit2d_offset_${method}
+    ARGS fit2d --method ${method} --input ${FIXTURES}/exact_circle_offset.csv --json EXIT 0
+    CHECKS status==ok center.0=1:1e-12 center.1=-2:1e-12 radius=5:1e-12 rms_residual=0:1e-12)
+endforeach()
+# 3D: centre (10, 20, 30), radius 5, every coordinate different.
+arcid_json_test(fit3d_exact_numbers
+  ARGS fit3d --plane svd --circle geometric3d --input ${FIXTURES}/exact_circle3.csv --json EXIT 0
+  CHECKS circle.center.0=10:1e-9 circle.center.1=20:1e-9 circle.center.2=30:1e-9
+         circle.radius=5:1e-9 status==ok)
+
+# robot design: the requirements scale the needs linearly (force ∝ torque, speed ∝ ω).
+arcid_json_test(robot_design_requirements
+  ARGS robot design --json --step-deg 2 --torque 100 --angular-velocity 5 EXIT 0
+  CHECKS requirements.ankle_torque_Nm=100 requirements.angular_velocity_rad_s=5
+         seed_mode.min_actuator_force_N=337.4:0.3 seed_mode.min_actuator_speed_mps=1.048:0.001)
+arcid_json_test(robot_design_reading_p
+  ARGS robot design --json --step-deg 2 --reading P EXIT 0
+  CHECKS reading==projections constrained_mode.singular_inside_workspace==true)
+# robot tune: an axes file without "units" read as metres with --units m, and --no-clamp.
+arcid_json_test(robot_tune_no_clamp
+  ARGS robot tune --ankle-model --step-deg 2 --no-clamp --json EXIT 0
+  CHECKS status==ok d1_m=NOCLAMP_D1:1e-6 d2_m=NOCLAMP_D2:1e-6)
+# robot trajectory: the exercise options reach the samples (CSV: first data row).
+arcid_cli_test(robot_trajectory_options
+  ARGS robot trajectory --dp-center -20 --dp-amplitude 10 --dp-frequency 0.5 --ie-center 5
+       --ie-amplitude 0 --duration 0.01 --rate 100 --d1 0.0483 --d2 0.0729
+       --uaj-torque 0 --stj-torque 0
+  EXIT 0 STDOUT "\n0,-20,5,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[-0-9.e]+,[-0-9.e]+,-?0,-?0,")
+# run --list names every experiment; identify with a valid --neutral-index.
+arcid_cli_test(run_list ARGS run --list EXIT 0
+  STDOUT "fitter-comparison.*noise-arc-sweep.*identification.*ankle-workspace")
+arcid_json_test(identify_neutral_index
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 0
+       --json EXIT 0
+  CHECKS status==ok angle_deg=90:1e-6 distance=12:1e-6)
