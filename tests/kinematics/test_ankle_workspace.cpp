@@ -33,6 +33,26 @@ TEST(AnkleWorkspace, Table1WithinTheStatedTolerance) {
   expect_ranges_near(t1, seed_ankle_workspace().table1, 1.45);
 }
 
+TEST(AnkleWorkspace, Table1PerEntryAtTheModelsPrecision) {
+  // Each entry pinned to what the model computes, at the refinement's precision (kRefined), and
+  // its difference from the seed stated entry by entry: the blanket 1.45 mm above is the largest
+  // of them (Y max), the others are far smaller, and a change that moved one by 0.1 mm would pass
+  // the blanket check.
+  const PositionRanges t1 = pf_position_ranges(AnkleModel{});
+  const PositionRanges seed = seed_ankle_workspace().table1;
+  const double model[6] = {-32.506929837, 22.254361290, -20.043377282,
+                           23.403756619,  -3.051478278, 13.979336110};
+  const double got[6] = {t1.x.min, t1.x.max, t1.y.min, t1.y.max, t1.z.min, t1.z.max};
+  const double published[6] = {seed.x.min, seed.x.max, seed.y.min,
+                               seed.y.max, seed.z.min, seed.z.max};
+  // Model − seed, mm (the seed's inputs are rounded to 0.1 mm; KINEMATICS.md 1.3).
+  const double difference[6] = {0.993, -0.146, -0.443, 1.404, -0.251, -0.421};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(got[k], model[k], kRefined) << "entry " << k;
+    EXPECT_NEAR(got[k] - published[k], difference[k], 0.0005) << "entry " << k;
+  }
+}
+
 TEST(AnkleWorkspace, Table2WithinItsRounding) {
   // KINEMATICS.md 1.2: model − Table 2 ≤ 0.005° (the table has two decimals).
   const OrientationRanges t2 = foot_orientation_ranges(AnkleModel{});
