@@ -66,6 +66,8 @@ resume-accepts-other-run	experiments/src/runner.cpp	test_experiments	^Runner\.	i
 resume-ignores-fingerprint	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!get(in, pos, fp) || fp != fingerprint || !get(in, pos, count)	if (!get(in, pos, fp) || !get(in, pos, count)
 judge-ignores-radius	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	std::abs(v.radius_error) <= t.radius_tolerance;	true;
 judge-ignores-normal	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	v.normal_error <= t.normal_tolerance;	true;
+corpus-exact-tolerance-loosened	experiments/src/adversarial_corpus.cpp	test_adversarial	^Adversarial(Expectations|Judge)\.	constexpr double kExactRelative = 1e-9;	constexpr double kExactRelative = 1e-6;
+corpus-kcr-multiple-loosened	experiments/src/adversarial_corpus.cpp	test_adversarial	^Adversarial(Expectations|Judge)\.	constexpr double kKcrMultiple = 8.0;	constexpr double kKcrMultiple = 16.0;
 study-failure-rule-100r	experiments/src/circle2_study.cpp	test_experiments	^StudyKcr\.	fit.circle.radius > 10.0 * t.truth.radius	fit.circle.radius > 100.0 * t.truth.radius
 report-ankle-reproduced-always	reports/src/section_ankle_workspace.cpp	arcid	^reports\.ankle_finding$	} else if (!rows.empty() && worst <= spec.tolerance) {	} else if (!rows.empty()) {
 report-ankle-tolerance-10x	reports/src/section_ankle_workspace.cpp	arcid	^reports\.ankle_finding$	"mm", 1.45},	"mm", 14.5},

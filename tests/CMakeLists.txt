@@ -41,6 +41,7 @@ arcid_add_test(test_experiments
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp
+          experiments/test_adversarial_expectations.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_reports
   SOURCES reports/test_rank_correlation.cpp

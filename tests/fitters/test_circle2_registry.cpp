@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -22,11 +23,14 @@ namespace {
 
 using std::numbers::pi;
 
-// Exact data: every method must recover the circle to ~1e-9 of R. Closed-form fits lose only a
-// few hundred ulps to the normalization and the SVD; iterative fits stop on a gradient test whose
-// tolerance is far below this. 1e-9 leaves room for the 5° arc, whose conditioning (KCR ∝ α⁻²)
-// amplifies rounding by ~(2/α)² ≈ 500.
-constexpr double kExact = 1e-9;
+// Exact data: what every method achieves is rounding (ε = 2.2e-16 relative to R) amplified by the
+// arc's conditioning, which grows as (2/α)² for a span α (KCR ∝ α⁻²): measured worst over the
+// registry 4e-16 on the full circle, 1.7e-15 on 60°, 1.6e-12 on 5° (Kåsa's normal equations;
+// the others 8e-14). 64 ε · max(1, (2/α)²) is 1.4e-14, 5e-14 and 7.5e-12: a margin of 5-35 over
+// the measured worst, yet 1e3-1e5 times tighter than one 1e-9 for every span.
+double exact_tolerance(double span) {
+  return 64.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::pow(2.0 / span, 2));
+}
 // Equivariance: fit(T p) vs T(fit p) on noisy data. Both sides are rounded differently, and the
 // geometric minimum is only located to its stopping tolerance, so relative 1e-7.
 constexpr double kEquivariance = 1e-7;
@@ -57,17 +61,21 @@ void expect_failure(const Circle2Fit& fit, FitStatus status) {
 
 TEST_P(Circle2Methods, ExactFullCircle) {
   const Circle2 truth{{3.0, -2.0}, 5.0};
-  expect_circle(GetParam().fit(test::arc_points(truth, 0.3, 2 * pi * 19 / 20, 20)), truth, kExact);
+  const double span = 2 * pi * 19 / 20;
+  expect_circle(GetParam().fit(test::arc_points(truth, 0.3, span, 20)), truth,
+                exact_tolerance(span));
 }
 
 TEST_P(Circle2Methods, Exact60DegreeArc) {
   const Circle2 truth{{-1.5, 0.25}, 1.0};
-  expect_circle(GetParam().fit(test::arc_points(truth, 1.0, pi / 3, 20)), truth, kExact);
+  expect_circle(GetParam().fit(test::arc_points(truth, 1.0, pi / 3, 20)), truth,
+                exact_tolerance(pi / 3));
 }
 
 TEST_P(Circle2Methods, Exact5DegreeArc) {
   const Circle2 truth{{10.0, 20.0}, 2.0};
-  expect_circle(GetParam().fit(test::arc_points(truth, -0.4, 5 * pi / 180, 30)), truth, kExact);
+  expect_circle(GetParam().fit(test::arc_points(truth, -0.4, 5 * pi / 180, 30)), truth,
+                exact_tolerance(5 * pi / 180));
 }
 
 TEST_P(Circle2Methods, ExactThreePoints) {
@@ -77,7 +85,7 @@ TEST_P(Circle2Methods, ExactThreePoints) {
   p.col(0) = truth.center + truth.radius * Eigen::Vector2d(1, 0);
   p.col(1) = truth.center + truth.radius * Eigen::Vector2d(std::cos(2.0), std::sin(2.0));
   p.col(2) = truth.center + truth.radius * Eigen::Vector2d(std::cos(4.0), std::sin(4.0));
-  expect_circle(GetParam().fit(p), truth, kExact);
+  expect_circle(GetParam().fit(p), truth, exact_tolerance(2 * pi));  // spread over 4 rad
 }
 
 // --- equivariance -----------------------------------------------------------------------
@@ -146,7 +154,7 @@ TEST_P(Circle2Methods, DuplicatePointsStillDefineTheCircle) {
   Eigen::Matrix2Xd p = test::arc_points(truth, 0.0, 3.0, 10);
   Eigen::Matrix2Xd q(2, 20);
   q << p, p;
-  expect_circle(GetParam().fit(q), truth, kExact);
+  expect_circle(GetParam().fit(q), truth, exact_tolerance(3.0));
 }
 
 TEST_P(Circle2Methods, PointAtTheCentreIsNoCrash) {

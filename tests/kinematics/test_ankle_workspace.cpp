@@ -153,6 +153,21 @@ TEST(AnkleWorkspace, AxisAngles) {
   EXPECT_NEAR(w.uaj_stj_deg, 60.21, 0.01);
 }
 
+TEST(AnkleWorkspace, UncertaintyIsIsmanAndInmansStandardDeviations) {
+  // Isman & Inman (1969): UAJ 80° ± 4° to the tibia, 84° ± 7° to the foot's axis; STJ elevation
+  // 41° ± 9°, deviation 23° ± 11°. k scales every half-width.
+  const AnkleUncertainty one = AnkleUncertainty::isman_inman();
+  EXPECT_EQ(one.uaj_tilt, 4.0);
+  EXPECT_EQ(one.uaj_rotation, 7.0);
+  EXPECT_EQ(one.stj_elevation, 9.0);
+  EXPECT_EQ(one.stj_deviation, 11.0);
+  const AnkleUncertainty two = AnkleUncertainty::isman_inman(2.5);
+  EXPECT_EQ(two.uaj_tilt, 10.0);
+  EXPECT_EQ(two.uaj_rotation, 17.5);
+  EXPECT_EQ(two.stj_elevation, 22.5);
+  EXPECT_EQ(two.stj_deviation, 27.5);
+}
+
 // Table 3 one uncertain angle at a time, against brute force: the union over the angle's corner
 // and interior levels of the refined Table 1 ranges of the perturbed model. The 6-D search may
 // only find more extreme values (it refines the angle too), and no more than the brute force's
