@@ -16,7 +16,6 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // The compass search stops at steps of 1e-6°; near an extreme on a smooth function the value
 // is then within ~1e-6 of the optimum (first order on the boundary, second order inside).
 constexpr double kRefined = 1e-5;
-constexpr double BRUTE_TOL = 0.05;  // placeholder, measured below
 
 void expect_ranges_near(const PositionRanges& a, const PositionRanges& b, double tol) {
   EXPECT_NEAR(a.x.min, b.x.min, tol);
@@ -171,8 +170,8 @@ TEST(AnkleWorkspace, UncertaintyIsIsmanAndInmansStandardDeviations) {
 // Table 3 one uncertain angle at a time, against brute force: the union over the angle's corner
 // and interior levels of the refined Table 1 ranges of the perturbed model. The 6-D search may
 // only find more extreme values (it refines the angle too), and no more than the brute force's
-// level spacing allows (BRUTE_TOL mm). A wrong offset or degrees read as radians move an entry
-// by 0.3-1.2 mm.
+// level spacing allows: measured ≤ 2.3e-4 mm, bound 5e-3 mm. A wrong offset or degrees read as
+// radians move an entry by 0.3-1.2 mm.
 TEST(AnkleWorkspace, Table3PerUncertainAngleAgainstBruteForce) {
   const AnkleParameters nominal = AnkleParameters::dul_johnson();
   const AnkleUncertainty full = AnkleUncertainty::isman_inman();
@@ -196,10 +195,10 @@ TEST(AnkleWorkspace, Table3PerUncertainAngleAgainstBruteForce) {
       brute.z = {std::min(brute.z.min, r.z.min), std::max(brute.z.max, r.z.max)};
     }
     const auto expect_extreme = [](double search, double grid, bool is_min, const char* what) {
-      // At least as extreme as the brute force (less a refinement step), at most BRUTE_TOL more.
+      // At least as extreme as the brute force (less a refinement step), at most 5e-3 mm more.
       const double beyond = is_min ? grid - search : search - grid;
       EXPECT_GE(beyond, -kRefined) << what;
-      EXPECT_LE(beyond, BRUTE_TOL) << what;
+      EXPECT_LE(beyond, 5e-3) << what;
     };
     expect_extreme(t3.x.min, brute.x.min, true, "x min");
     expect_extreme(t3.x.max, brute.x.max, false, "x max");

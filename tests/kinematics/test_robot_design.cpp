@@ -160,15 +160,16 @@ TEST(RobotDesign, NonSingularWorkspaceGivesTheGridMaximumForce) {
 }
 
 TEST(RobotDesign, LegLengthRangeAgainstTheSeeds) {
-  // The grid's range, pinned to what it computes (1e-4 m: the 1° vs 2° grid agreement). The seed
-  // prints [0.31, 0.56] m; the model's range differs from it (LEG_LO_DIFF, LEG_HI_DIFF), which
-  // docs/testing.md states: the seed's geometry table does not reproduce its own range.
+  // The grid's range, pinned to what it computes (1e-5 m: the extremes sit on grid nodes). The
+  // seed prints [0.31, 0.56] m; the model's range [0.3373, 0.5686] m is 27 mm longer at the
+  // short end and 9 mm at the long end (docs/testing.md): the seed's geometry, as its tables
+  // give it, does not reproduce its own printed range.
   const DesignCheck c = run_design_check(seed_robot_geometry());
   const SeedDesignValues seed;
-  EXPECT_NEAR(c.leg_length.lo, LEG_LO, 1e-4);
-  EXPECT_NEAR(c.leg_length.hi, LEG_HI, 1e-4);
-  EXPECT_NEAR(c.leg_length.lo - seed.leg_length.lo, LEG_LO_DIFF, 1e-3);
-  EXPECT_NEAR(c.leg_length.hi - seed.leg_length.hi, LEG_HI_DIFF, 1e-3);
+  EXPECT_NEAR(c.leg_length.lo, 0.337265, 1e-5);
+  EXPECT_NEAR(c.leg_length.hi, 0.568605, 1e-5);
+  EXPECT_NEAR(c.leg_length.lo - seed.leg_length.lo, 0.0273, 1e-4);
+  EXPECT_NEAR(c.leg_length.hi - seed.leg_length.hi, 0.0086, 1e-4);
 }
 
 }  // namespace
