@@ -38,12 +38,12 @@ axis-direction-sd-entry	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes
 axis-point-sd-no-root	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	est.point_sd = std::sqrt(est.covariance.topLeftCorner<3, 3>().trace());	est.point_sd = est.covariance.topLeftCorner<3, 3>().trace();
 axis-sigma-dof	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	const Eigen::Index dof = 2 * points.cols() - 6;	const Eigen::Index dof = points.cols() - 6;
 axis-sign-rule-inverted	fitters/src/axis.cpp	test_fitters_axis	^(AxisFromCircle|IdentifyTwoAxes)\.	if (turn < 0.0) axis.direction = -axis.direction;	if (turn > 0.0) axis.direction = -axis.direction;
-hyper-constraint-4mz	fitters/src/circle2/hyper.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	N << 8.0 * Mz, 0, 0, 2,	N << 4.0 * Mz, 0, 0, 2,
-pratt-constraint-sign	fitters/src/circle2/pratt.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	-2, 0, 0, 0;	2, 0, 0, 0;
-kasa-cramer-sign	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^Circle2(Identities|Registry|SvdReference)\.	const double b = 0.5 * (m.Mvz * m.Muu - m.Muz * m.Muv) / det;	const double b = 0.5 * (m.Mvz * m.Muu + m.Muz * m.Muv) / det;
-kasa-radius-drops-mz	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^Circle2(Identities|Registry|SvdReference)\.	std::sqrt(a * a + b * b + m.Mz)	std::sqrt(a * a + b * b)
-taubin-smallest-vector	fitters/src/circle2/taubin.cpp	test_fitters_circle2	^Circle2(Statistics|Identities|SvdReference)\.	const Eigen::Vector3d w = svd.matrixV().col(2);	const Eigen::Vector3d w = svd.matrixV().col(1);
-plane-svd-normal-column	fitters/src/plane/svd.cpp	test_fitters_fit3d	^(PlaneIdentification|Fit3dRegistry|Geometric3dAccuracy)\.	k.abcd << cloud.left.col(2), 0.0;	k.abcd << cloud.left.col(1), 0.0;
+hyper-constraint-4mz	fitters/src/circle2/hyper.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Statistics|Circle2Identities|Circle2SvdReference)\.	N << 8.0 * Mz, 0, 0, 2,	N << 4.0 * Mz, 0, 0, 2,
+pratt-constraint-sign	fitters/src/circle2/pratt.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Statistics|Circle2Identities|Circle2SvdReference)\.	-2, 0, 0, 0;	2, 0, 0, 0;
+kasa-cramer-sign	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Identities|Circle2SvdReference)\.	const double b = 0.5 * (m.Mvz * m.Muu - m.Muz * m.Muv) / det;	const double b = 0.5 * (m.Mvz * m.Muu + m.Muz * m.Muv) / det;
+kasa-radius-drops-mz	fitters/src/circle2/kasa.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Identities|Circle2SvdReference)\.	std::sqrt(a * a + b * b + m.Mz)	std::sqrt(a * a + b * b)
+taubin-smallest-vector	fitters/src/circle2/taubin.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Statistics|Circle2Identities|Circle2SvdReference)\.	const Eigen::Vector3d w = svd.matrixV().col(2);	const Eigen::Vector3d w = svd.matrixV().col(1);
+plane-svd-normal-column	fitters/src/plane/svd.cpp	test_fitters_fit3d	^(Registry/PlaneMethods|Registry/Fit3dCombinations|PlaneIdentification|Fit3dRegistry)\.	k.abcd << cloud.left.col(2), 0.0;	k.abcd << cloud.left.col(1), 0.0;
 observability-o4-square	fitters/src/observability.cpp	test_fitters_fit3d	^(AnalyzeJacobian|Jacobians|PoseSelection)\.	out.o4 = sigma_p * sigma_p / sigma1;	out.o4 = sigma_p / sigma1;
 observability-o5-harmonic	fitters/src/observability.cpp	test_fitters_fit3d	^(AnalyzeJacobian|Jacobians|PoseSelection)\.	out.o5 = 1.0 / nonzero.cwiseInverse().sum();	out.o5 = 1.0 / nonzero.sum();
 core-residual-radius-sign	core/src/residuals.cpp	test_core	^Residuals\.	.colwise().norm().transpose().array() - circle.radius;	.colwise().norm().transpose().array() + circle.radius;
