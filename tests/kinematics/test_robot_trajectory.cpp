@@ -88,7 +88,7 @@ TEST(RobotTrajectory, AngularVelocityIsTheDerivativeOfThePlatformRotationAtEvery
   e.duration = 4.0;
   const RobotTrajectory t = robot_trajectory(g, e);
   ASSERT_TRUE(t.ok()) << t.message;
-  const auto rotation = [&](const TrajectorySample& s) {
+  const auto rotation = [&](const TrajectorySample& s) -> Eigen::Matrix3d {
     return base_T_platform(g, s.angles_deg * kDegree).linear();
   };
   double worst = 0.0, peak = 0.0;
