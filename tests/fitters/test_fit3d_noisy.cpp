@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <boost/random/mersenne_twister.hpp>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <span>
 #include <string>
@@ -126,15 +125,23 @@ TEST(Geometric3dAccuracy, ShortArcNormalBeatsThePlaneFit) {
   EXPECT_LT(pm.a_direction, 0.9 * pm.b_direction) << "seed " << seed;
 }
 
-// Every other method bounded from above as well: on the same trials (paired medians) its error
-// is at most a stated multiple of the ML fit's. The expected ordering at 60°, σ/R = 0.01:
-// geometric3d ≤ the projected geometric fits (the same ML circle in the TLS plane, up to the
-// plane) ≤ the projected Hyper/Taubin/Pratt fits (KCR to first order) ≤ the Kåsa-type fits
-// (projected Kåsa/Thomas and constrained: the essential bias). The bounds are the measured ratios
-// (UPPER_NOTE) with margin for the paired-median noise (~2 % at 250 trials).
-double upper_ratio(const std::string& method) {
-    (void)method;
-  return 100.0;
+// Every other method bounded from above as well: on the same trials (paired medians) its error is
+// at most a stated multiple of the ML fit's. The expected ordering at 60°, σ/R = 0.01, measured
+// over 250 trials (paired-median noise ~2 %):
+//   direction: every method takes the normal of the TLS plane (or, constrained, of its sphere
+//     fit's plane), 0.99 of the ML fit's error here: bound 1.05;
+//   position: the projected geometric fits and Hyper/Pratt/Taubin/Karimäki (KCR to first order)
+//     1.007-1.009: bound 1.05; Riemann 1.028: bound 1.08; the Kåsa-type fits (projected Kåsa and
+//     Thomas, constrained: the essential bias) 1.57: between 1.3 and 1.75, clearly the worst.
+struct PositionBounds {
+  double lo, hi;
+};
+PositionBounds position_bounds(const std::string& method) {
+  if (method == "projected:kasa" || method == "projected:thomas" || method == "constrained") {
+    return {1.3, 1.75};
+  }
+  if (method == "projected:riemann") return {1.0 / kMargin, 1.08};
+  return {1.0 / kMargin, 1.05};
 }
 
 TEST(Geometric3dAccuracy, EveryMethodBoundedFromAbove) {
@@ -143,13 +150,13 @@ TEST(Geometric3dAccuracy, EveryMethodBoundedFromAbove) {
   const std::uint64_t seed = test::seed_for("Geometric3dUpper");
   const std::vector<AxisErrors> errors = run(methods, 60.0 * pi / 180, kTrials, seed);
   for (std::size_t m = 0; m < methods.size(); ++m) {
+    if (m == geo) continue;
     const PairedMedians pm = paired(errors[geo], errors[m]);
     SCOPED_TRACE(methods[m].name + ", seed " + std::to_string(seed));
-    const double bound = upper_ratio(methods[m].name);
-    std::printf("RATIO %s %.4f %.4f\n", methods[m].name.c_str(), pm.b_direction / pm.a_direction,
-                pm.b_position / pm.a_position);
-    EXPECT_LE(pm.b_direction, bound * pm.a_direction);
-    EXPECT_LE(pm.b_position, bound * pm.a_position);
+    EXPECT_LE(pm.b_direction, 1.05 * pm.a_direction);
+    const PositionBounds bounds = position_bounds(methods[m].name);
+    EXPECT_LE(pm.b_position, bounds.hi * pm.a_position);
+    EXPECT_GE(pm.b_position, bounds.lo * pm.a_position);
   }
 }
 
