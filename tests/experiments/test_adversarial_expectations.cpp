@@ -133,11 +133,11 @@ std::vector<Pinned> current() {
     out.push_back({family, name, e.outcome, e.center_tolerance, e.radius_tolerance,
                    e.normal_tolerance, e.fit_tolerance});
   };
-  for (const auto& c : circle2_corpus({.large_points = 1000})) {
+  for (const auto& c : circle2_corpus({.large_points = 1000, .only = {}})) {
     add("circle2", c.name, c.expect);
     if (c.non_geometric) add("circle2/non_geometric", c.name, *c.non_geometric);
   }
-  for (const auto& c : circle3_corpus({.large_points = 1000})) {
+  for (const auto& c : circle3_corpus({.large_points = 1000, .only = {}})) {
     add("circle3", c.name, c.circle);
     if (c.non_geometric) add("circle3/non_geometric", c.name, *c.non_geometric);
     add("plane", c.name, c.plane);

@@ -22,7 +22,7 @@ Circle2Fit fit2(const Circle2& circle, FitStatus status = FitStatus::ok) {
 
 // A case that expects a correct circle with positive tolerances (the first such in the corpus).
 const AdversarialCase2& correct_case() {
-  static const std::vector<AdversarialCase2> corpus = circle2_corpus({.large_points = 100});
+  static const std::vector<AdversarialCase2> corpus = circle2_corpus({.large_points = 100, .only = {}});
   for (const auto& c : corpus) {
     if (c.expect.outcome == Expected::correct && c.expect.center_tolerance > 0 &&
         c.expect.radius_tolerance > 0 && std::isfinite(c.truth.radius)) {
@@ -96,7 +96,7 @@ TEST(AdversarialJudge, StatusExpectationsRequireExactlyThatStatus) {
 }
 
 TEST(AdversarialJudge, ThreeDimensionalFitsWithAWrongPart) {
-  const std::vector<AdversarialCase3> corpus = circle3_corpus({.large_points = 100});
+  const std::vector<AdversarialCase3> corpus = circle3_corpus({.large_points = 100, .only = {}});
   const AdversarialCase3* c = nullptr;
   for (const auto& k : corpus) {
     if (k.circle.outcome == Expected::correct && k.circle.center_tolerance > 0 &&

@@ -94,11 +94,15 @@ TEST(StudyKcr, EveryParameterAttainsTheBoundOnAFullCircleAtSmallNoise) {
 }
 
 TEST(StudyKcr, KasasRadiusOnAShortNoisyArcIsAKnownMultiple) {
-  // KASA_NOTE
-  const CsvRow& hyper = cell(KASA_CELL, "hyper");
-  const CsvRow& kasa = cell(KASA_CELL, "kasa");
-  EXPECT_NEAR(csv_number(hyper, "mse_kcr_R"), HYPER_R, 5.0 * csv_number(hyper, "se_mse_kcr_R"));
-  EXPECT_NEAR(csv_number(kasa, "mse_kcr_R"), KASA_R, 5.0 * csv_number(kasa, "se_mse_kcr_R"));
+  // 60° arc, 20 points, σ/R = 0.03: Kåsa's radius MSE is 3.26 KCR (its essential bias towards
+  // small circles adds to the variance), Hyper's 1.34 (no essential bias; second-order terms
+  // only), measured with this seed over 2000 trials; within 5 of the reported SEs, which also
+  // covers the fewer trials under ASan. Kåsa's is more than twice Hyper's (the seed's setting,
+  // 100 points at σ/R = 0.006, has Kåsa at 2.6 and the others at 0.96).
+  const CsvRow& hyper = cell("n20_arc60_sigma0.03", "hyper");
+  const CsvRow& kasa = cell("n20_arc60_sigma0.03", "kasa");
+  EXPECT_NEAR(csv_number(hyper, "mse_kcr_R"), 1.343, 5.0 * csv_number(hyper, "se_mse_kcr_R"));
+  EXPECT_NEAR(csv_number(kasa, "mse_kcr_R"), 3.256, 5.0 * csv_number(kasa, "se_mse_kcr_R"));
   EXPECT_GT(csv_number(kasa, "mse_kcr_R"), 2.0 * csv_number(hyper, "mse_kcr_R"));
 }
 
