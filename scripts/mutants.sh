@@ -8,7 +8,8 @@
 #   killed     the tests fail (or time out),
 #   survived   the tests pass: a gap in the suite, unless docs/testing.md explains it as equivalent,
 #   stillborn  it does not compile (a catalogue error: fix the mutant).
-# Usage: scripts/mutants.sh [--list] [ID ...]   (no IDs: the whole catalogue)
+# Usage: scripts/mutants.sh [--list] [ID ...]   (no IDs: the whole catalogue; IDs run in the
+# order given)
 # Environment: ARCID_MUTANTS_DIR (default build-mutants), ARCID_MUTANTS_JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -97,10 +98,23 @@ echo "mutants: building the unmutated scratch copy ($(git rev-parse --short HEAD
 cmake --build "$build" -j "$jobs" >"$work/build.log" 2>&1 || { tail -20 "$work/build.log"; exit 1; }
 
 selected=("$@")
+# The catalogue lines to run, in the order asked for.
+chosen() {
+  if [ "${#selected[@]}" -eq 0 ]; then
+    catalogue
+    return
+  fi
+  for want in "${selected[@]}"; do
+    catalogue | awk -F'\t' -v id="$want" '$1 == id' | grep . || echo "$want	unknown"
+  done
+}
 killed=0 survived=0 stillborn=0 total=0
 survivors=()
 while IFS=$'\t' read -r id file target regex original mutated; do
-  if [ "${#selected[@]}" -gt 0 ] && [[ ! " ${selected[*]} " =~ " $id " ]]; then continue; fi
+  if [ "$file" = unknown ]; then
+    printf '%-36s NOT IN THE CATALOGUE\n' "$id"
+    continue
+  fi
   total=$((total + 1))
   path="$src/$file"
   cp "$path" "$work/original"
@@ -134,7 +148,7 @@ PY
   fi
   cp "$work/original" "$path"
   printf '%-36s %-9s %4ss  %s\n' "$id" "$verdict" "$(($(date +%s) - start))" "$file"
-done < <(catalogue)
+done < <(chosen)
 # Leave the scratch build unmutated.
 cmake --build "$build" -j "$jobs" >/dev/null 2>&1 || true
 echo "mutants: $total run, $killed killed, $survived survived, $stillborn stillborn ($(date -u +%F))"
