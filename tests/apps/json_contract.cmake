@@ -32,14 +32,27 @@ arcid_json_test(fit3d_exact_numbers
 arcid_json_test(robot_design_requirements
   ARGS robot design --json --step-deg 2 --torque 100 --angular-velocity 5 EXIT 0
   CHECKS requirements.ankle_torque_Nm=100 requirements.angular_velocity_rad_s=5
-         seed_mode.min_actuator_force_N=337.4:0.3 seed_mode.min_actuator_speed_mps=1.048:0.001)
+         seed_mode.min_actuator_force_N=337.333:0.001 seed_mode.min_actuator_speed_mps=1.04809:1e-5)
 arcid_json_test(robot_design_reading_p
   ARGS robot design --json --step-deg 2 --reading P EXIT 0
-  CHECKS reading==projections constrained_mode.singular_inside_workspace==true)
-# robot tune: an axes file without "units" read as metres with --units m, and --no-clamp.
+  CHECKS reading==P constrained_mode.singular_inside_workspace==true
+         constrained_mode.min_actuator_force_N==null)
+# robot tune: --no-clamp keeps the exact setting outside the range (the clamped run gives
+# D1 = 0.035 m, status clamped, exit 1); an axes file without "units" is read in --units.
 arcid_json_test(robot_tune_no_clamp
   ARGS robot tune --ankle-model --step-deg 2 --no-clamp --json EXIT 0
-  CHECKS status==ok d1_m=NOCLAMP_D1:1e-6 d2_m=NOCLAMP_D2:1e-6)
+  CHECKS d1_m=-0.0078907:1e-6 d2_m=0.0576163:1e-6 d1_exact_m=-0.0078907:1e-6)
+arcid_json_test(robot_tune_clamped
+  ARGS robot tune --ankle-model --step-deg 2 --json EXIT 1
+  CHECKS status==clamped d1_m=0.035:1e-12 d1_exact_m=-0.0078907:1e-6)
+arcid_json_test(robot_tune_units_mm
+  ARGS robot tune --axes ${FIXTURES}/robot_patient_axes_no_units.json --units mm --step-deg 2
+       --json EXIT 0
+  CHECKS status==ok d1_m=0.045:1e-8 d2_m=0.08:1e-8)
+arcid_json_test(robot_tune_units_m
+  ARGS robot tune --axes ${FIXTURES}/robot_patient_axes_no_units.json --units m --step-deg 2
+       --json EXIT 1
+  CHECKS status==clamped)
 # robot trajectory: the exercise options reach the samples (CSV: first data row).
 arcid_cli_test(robot_trajectory_options
   ARGS robot trajectory --dp-center -20 --dp-amplitude 10 --dp-frequency 0.5 --ie-center 5
@@ -52,4 +65,5 @@ arcid_cli_test(run_list ARGS run --list EXIT 0
 arcid_json_test(identify_neutral_index
   ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 0
        --json EXIT 0
-  CHECKS status==ok angle_deg=90:1e-6 distance=12:1e-6)
+  CHECKS status==ok angle_deg=90:1e-9 distance=12:1e-9 neutral_marker.0=19.072161531727:1e-9
+         neutral_marker.1=60.1308823645566:1e-9 neutral_marker.2=-30.0981617734174:1e-9)
