@@ -3,6 +3,7 @@
 // ignores one of these lets every method's wrong answer through the corpus.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 
