@@ -96,6 +96,31 @@ TEST(AnkleWorkspace, PerturbAxesMovesTheAnatomicalAngles) {
   EXPECT_NEAR(rot(moved.uaj_direction), rot(nominal.uaj_direction), 1e-12);
 }
 
+TEST(AnkleWorkspace, EachOffsetMovesItsOwnAngleOnly) {
+  // The four angles of ankle_workspace.hpp, read back from the directions: UAJ tilt t and
+  // rotation φ, STJ elevation e and deviation ψ (degrees). Offset k alone moves angle k by its
+  // value in degrees and leaves the other three.
+  const auto angles = [](const AnkleParameters& p) {
+    const Eigen::Vector3d& u = p.uaj_direction;
+    const Eigen::Vector3d& v = p.stj_direction;
+    return std::array<double, 4>{std::asin(u.x()) / kRadPerDeg,
+                                 std::atan2(u.y(), -u.z()) / kRadPerDeg,
+                                 std::asin(v.x()) / kRadPerDeg,
+                                 std::atan2(v.z(), v.y()) / kRadPerDeg};
+  };
+  const AnkleParameters nominal = AnkleParameters::dul_johnson();
+  const std::array<double, 4> before = angles(nominal);
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::array<double, 4> offsets{0, 0, 0, 0};
+    offsets[k] = 2.5;
+    const std::array<double, 4> after = angles(perturb_axes(nominal, offsets));
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_NEAR(after[j] - before[j], j == k ? 2.5 : 0.0, 1e-12) << "offset " << k << ", angle "
+                                                                   << j;
+    }
+  }
+}
+
 TEST(AnkleWorkspace, Table3ContainsTable1AndCollapsesToItWithoutUncertainty) {
   const AnkleParameters nominal = AnkleParameters::dul_johnson();
   const PositionRanges t1 = pf_position_ranges(AnkleModel(nominal));
