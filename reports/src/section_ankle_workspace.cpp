@@ -11,7 +11,7 @@ namespace arcid::reports {
 void render_ankle_workspace(const SectionContext& ctx) {
   const Table w = Table::read(ctx.dir / "workspace.csv");
   // What "reproduced" means for each table: Table 1 within 1.45 mm (the model's agreement with
-  // the seed, KINEMATICS.md 1.2), Table 2 within half a unit of the seed's last printed digit, the
+  // the seed, docs/kinematics.md §1.2), Table 2 within half a unit of the seed's last printed digit, the
   // axis angles within one unit of it. Table 3 is not claimed (tolerance NaN): the seed gives
   // neither its intervals nor which parameters vary.
   const struct {
@@ -83,9 +83,9 @@ void render_ankle_workspace(const SectionContext& ctx) {
   }
   ctx.doc.heading(3, "Finding");
   notes.push_back(
-      "Table 3 is not reproducible: the seed gives neither the uncertainty intervals nor which "
-      "parameters vary, and its Y range does not even contain its own Table 1 range; our numbers "
-      "use Isman & Inman ±1 SD on the axis directions.");
+      "Table 3 is not reproducible (docs/kinematics.md §1.6): the seed gives neither the "
+      "uncertainty intervals nor which parameters vary, and its Y range does not even contain "
+      "its own Table 1 range; our numbers use Isman & Inman ±1 SD on the axis directions.");
   ctx.doc.bullets(notes);
 }
 

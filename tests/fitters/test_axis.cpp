@@ -183,7 +183,7 @@ TEST(IdentifyTwoAxes, EveryUncertaintyMatchesMonteCarlo) {
   const Chain2R c = ankle_like_chain();
   const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 66);
   const Eigen::Matrix3Xd ie = c.arc(false, -20 * kDeg, 20 * kDeg, 41);
-  const double sigma = 0.4;  // mm (KINEMATICS.md §4.2, the digitizer reading)
+  const double sigma = 0.4;  // mm (docs/kinematics.md §4.2, the digitizer reading)
   const std::uint64_t seed = test::seed_for("UncertaintyMatchesMonteCarlo");
   constexpr int kTrials = 400;
   const double band = 5.0 / std::sqrt(2.0 * (kTrials - 1)) + 0.02;  // 5σ + linearisation
