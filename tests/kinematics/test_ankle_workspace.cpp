@@ -44,7 +44,7 @@ TEST(AnkleWorkspace, Table1PerEntryAtTheModelsPrecision) {
   const double got[6] = {t1.x.min, t1.x.max, t1.y.min, t1.y.max, t1.z.min, t1.z.max};
   const double published[6] = {seed.x.min, seed.x.max, seed.y.min,
                                seed.y.max, seed.z.min, seed.z.max};
-  // Model − seed, mm (the seed's inputs are rounded to 0.1 mm; KINEMATICS.md 1.3).
+  // Model − seed, mm (the seed's inputs are rounded to 0.1 mm; docs/kinematics.md §1.3).
   const double difference[6] = {0.993, -0.146, -0.443, 1.404, -0.251, -0.421};
   for (int k = 0; k < 6; ++k) {
     EXPECT_NEAR(got[k], model[k], kRefined) << "entry " << k;
