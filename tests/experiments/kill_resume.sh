@@ -8,7 +8,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 args=(run fitter-comparison --trials "$trials" --seed 11 --threads 2 --methods hyper,kasa,taubin)
 start=$(date +%s%N)
-"$arcid" "${args[@]}" --out "$work/ref" 2>/dev/null
+"$arcid" "${args[@]}" --out "$work/ref" 2>"$work/ref.err" ||
+  { echo "reference run failed"; cat "$work/ref.err"; exit 1; }
 duration_us=$(( ($(date +%s%N) - start) / 1000 ))
 RANDOM=2026  # fixed seed: the kill points are pseudo-random but reproducible
 # Sleeps a pseudo-random 5..95 % of the reference run's duration.
@@ -37,7 +38,8 @@ for attempt in 1 2 3 4; do
     [ "$rc" -eq 2 ] && grep -q "methods" "$work/refused.err" ||
       { echo "resume with other methods: exit $rc"; cat "$work/refused.err"; exit 1; }
   fi
-  "$arcid" "${args[@]}" --out "$out" --resume 2>"$work/resume.err"
+  "$arcid" "${args[@]}" --out "$out" --resume 2>"$work/resume.err" ||
+    { echo "resume failed"; cat "$work/resume.err"; exit 1; }
   if [ "$saved" -gt 0 ]; then
     reused=$(sed -n 's/.*: \([0-9]*\) of [0-9]* work units reused.*/\1/p' "$work/resume.err")
     [ "${reused:-0}" -ge "$saved" ] || { echo "resume reused ${reused:-no} of $saved saved units"; exit 1; }
