@@ -49,8 +49,8 @@ observability-o4-square	fitters/src/observability.cpp	test_fitters_fit3d	^(Analy
 observability-o5-harmonic	fitters/src/observability.cpp	test_fitters_fit3d	^(AnalyzeJacobian|Jacobians|PoseSelection)\.	out.o5 = 1.0 / nonzero.cwiseInverse().sum();	out.o5 = 1.0 / nonzero.sum();
 core-residual-radius-sign	core/src/residuals.cpp	test_core	^Residuals\.	.colwise().norm().transpose().array() - circle.radius;	.colwise().norm().transpose().array() + circle.radius;
 core-rms-mean	core/src/residuals.cpp	test_core	^Residuals\.	return std::sqrt(residuals.squaredNorm() / static_cast<double>(residuals.size()));	return std::sqrt(residuals.squaredNorm() / static_cast<double>(residuals.size() - 1));
-core-angle-between-lines-abs	core/src/lines.cpp	test_core	^(CommonNormal|DhFromLines)\.	return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));	return std::atan2(u.cross(v).norm(), u.dot(v));
-core-common-normal-foot	core/src/lines.cpp	test_core	^(CommonNormal|DhFromLines)\.	const double t = (b * d - e) / denom;	const double t = (b * d + e) / denom;
+core-angle-between-lines-abs	core/src/lines.cpp	test_core	^(AngleBetweenLines|CommonNormal|DhFromLines)\.	return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));	return std::atan2(u.cross(v).norm(), u.dot(v));
+core-common-normal-foot	core/src/lines.cpp	test_core	^(AngleBetweenLines|CommonNormal|DhFromLines)\.	const double t = (b * d - e) / denom;	const double t = (b * d + e) / denom;
 stats-se-mean-dof	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	s.se_mean = n > 1 ? std::sqrt(dev_sq / (dn - 1.0) / dn) : nan;	s.se_mean = n > 1 ? std::sqrt(dev_sq / dn / dn) : nan;
 stats-rms-mean	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	s.rms = std::sqrt(sum_sq / dn);	s.rms = std::sqrt(sum_sq / (dn - 1.0));
 stats-chi2-median-3	experiments/src/stats.cpp	test_experiments	^(Stats|Summarize|SummaryColumns)\.	return 2.365974;	return 2.5;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "arcid/core/lines.hpp"
@@ -44,6 +45,17 @@ TEST(DhFromLines, RecoversAKnownRow) {
   EXPECT_NEAR(step.parameters.a, a, 1e-14);
   EXPECT_NEAR(step.parameters.alpha, al, 1e-14);
   ARCID_EXPECT_NEAR(step.next.origin, origin1, 1e-14);
+}
+
+TEST(AngleBetweenLines, IsModuloTheDirectionsSign) {
+  // Lines, not vectors: u and −u are the same line; 120° between directions is 60° between lines.
+  const Eigen::Vector3d u(1, 2, -2), v = Eigen::Vector3d(3, -1, 0.5).normalized();
+  EXPECT_NEAR(angle_between_lines(u, -u), 0.0, 1e-15);
+  const Eigen::Vector3d w = std::cos(2 * std::numbers::pi / 3) * Eigen::Vector3d::UnitX() +
+                            std::sin(2 * std::numbers::pi / 3) * Eigen::Vector3d::UnitY();
+  EXPECT_NEAR(angle_between_lines(Eigen::Vector3d::UnitX(), w), std::numbers::pi / 3, 1e-15);
+  EXPECT_NEAR(angle_between_lines(u, v), angle_between_lines(-u, v), 1e-15);
+  EXPECT_LE(angle_between_lines(u, v), std::numbers::pi / 2);
 }
 
 }  // namespace

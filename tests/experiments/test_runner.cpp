@@ -164,8 +164,20 @@ TEST(Runner, ResumeRefusesTheUnitsOfAnotherRun) {
   Study renamed = study;
   renamed.scenarios[1].name = "c";
   EXPECT_NE(resume_refusal(dir, renamed, 200, 42).find("scenarios"), std::string::npos);
+  // Without the saved identity (an older run), each unit's fingerprint still guards it: a resume
+  // with another seed recomputes every unit instead of reusing the saved one.
+  fs::remove(dir / ".units" / "run.json");
+  RunConfig other = cfg;
+  other.seed = 43;
+  other.resume = true;
+  calls = 0;
+  run_trials(study, 200, other, [&](int, std::int64_t, std::span<TrialRecord> out) {
+    ++calls;
+    for (auto& r : out) r.failed = true;
+  });
+  EXPECT_EQ(calls, 2 * 200);
   // The refused resumes left the saved run alone: the same arguments still resume it.
-  EXPECT_EQ(resume_refusal(dir, study, 200, 42), "");
+  EXPECT_EQ(resume_refusal(dir, study, 200, 43), "");
   fs::remove_all(dir);
 }
 

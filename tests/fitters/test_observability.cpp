@@ -149,5 +149,24 @@ TEST(PoseSelection, EvenlySpreadPosesRankAboveClusteredOnes) {
   }
 }
 
+TEST(AnalyzeJacobian, EachIndexOfKnownSingularValues) {
+  // Unscaled, a 4×3 Jacobian with orthogonal columns of norms 4, 2, 0.5 has exactly those
+  // singular values: O1 = (4·2·0.5)^(1/3)/√4 = ∛4/2, O2 = σ₃/σ₁ = 1/8, O3 = σ₃ = 0.5,
+  // O4 = σ₃²/σ₁ = 1/16, O5 = 1/Σ(1/σ) = 1/2.75, condition number 8. Distinct values, so an index
+  // computed by another's formula shows.
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(4, 3);
+  j(0, 0) = 4.0;
+  j(1, 1) = 2.0;
+  j(3, 2) = 0.5;
+  const Observability o = analyze_jacobian(j, {.column_scaling = false});
+  EXPECT_EQ(o.rank, 3);
+  EXPECT_NEAR(o.o1, std::cbrt(4.0) / 2.0, 1e-15);
+  EXPECT_NEAR(o.o2, 0.125, 1e-15);
+  EXPECT_NEAR(o.o3, 0.5, 1e-15);
+  EXPECT_NEAR(o.o4, 0.0625, 1e-15);
+  EXPECT_NEAR(o.o5, 1.0 / 2.75, 1e-15);
+  EXPECT_NEAR(o.condition_number, 8.0, 1e-14);
+}
+
 }  // namespace
 }  // namespace arcid
