@@ -64,7 +64,7 @@ records-mean-iterations-kept-only	experiments/src/records.cpp	test_experiments	^
 kcr-ratio-first-diagonal	experiments/src/kcr.cpp	test_experiments	^(Kcr2|Kcr3)\.	r.kcr_ratio[static_cast<std::size_t>(k)] = e[k] * e[k] / K(k, k);	r.kcr_ratio[static_cast<std::size_t>(k)] = e[k] * e[k] / K(0, 0);
 kcr-arc-cross-term-sign	experiments/src/kcr.cpp	test_experiments	^(Kcr2|Kcr3)\.	K(0, 2) = K(2, 0) = -scale * c1 / det;	K(0, 2) = K(2, 0) = scale * c1 / det;
 resume-accepts-other-run	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!differences.empty()) {	if (differences.empty() && false) {
-resume-ignores-fingerprint	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!get(in, pos, fp) || fp != fingerprint || !get(in, pos, count)	if (!get(in, pos, fp) || !get(in, pos, count)
+resume-ignores-fingerprint	experiments/src/runner.cpp	test_experiments	^Runner\.	if (!get(in, pos, fp) || fp != fingerprint || !get(in, pos, count)	if (!get(in, pos, fp) || (fp != fingerprint && false) || !get(in, pos, count)
 judge-ignores-radius	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	std::abs(v.radius_error) <= t.radius_tolerance;	true;
 judge-ignores-normal	experiments/src/adversarial_corpus.cpp	test_adversarial	^AdversarialJudge\.	v.normal_error <= t.normal_tolerance;	true;
 corpus-exact-tolerance-loosened	experiments/src/adversarial_corpus.cpp	test_adversarial	^Adversarial(Expectations|Judge)\.	constexpr double kExactRelative = 1e-9;	constexpr double kExactRelative = 1e-6;
