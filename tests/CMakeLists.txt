@@ -8,7 +8,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
@@ -32,9 +32,15 @@ arcid_add_test(test_fitters_fit3d
 arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp
   LIBS arcid::fitters arcid::kinematics)
+arcid_add_test(test_fitters_axis_methods
+  SOURCES fitters/test_axis_methods.cpp
+  LIBS arcid::fitters arcid::generators)
 
 add_subdirectory(apps)
 add_subdirectory(install)
+if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
+  add_subdirectory(python)
+endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
           experiments/test_summary_columns.cpp experiments/test_study_kcr.cpp
@@ -43,11 +49,6 @@ arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp
           experiments/test_adversarial_expectations.cpp
   LIBS arcid::experiments)
-arcid_add_test(test_reports
-  SOURCES reports/test_rank_correlation.cpp
-  LIBS arcid::reports)
-# Internal helpers of the report (reports/src), tested directly.
-target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 # Under ASan a fit is ~10× slower: 2000 trials make a run as long as 20000 in Release.
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   set(kill_resume_trials 2000)
@@ -72,6 +73,11 @@ add_test(NAME reports.ankle_finding
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_ankle_finding.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture/ankle-workspace)
 set_tests_properties(reports.ankle_finding PROPERTIES PASS_REGULAR_EXPRESSION "ankle finding: ok")
+# The report's internal helpers (finding generator, rank correlation): the tests read their headers.
+arcid_add_test(test_reports
+  SOURCES reports/test_findings.cpp reports/test_rank_correlation.cpp
+  LIBS arcid::reports arcid::experiments)
+target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)
