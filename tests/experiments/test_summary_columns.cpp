@@ -1,9 +1,11 @@
 // Every non-median column of summary.csv from hand-made trial records with known answers: the q
 // ratio divided by its degrees of freedom, each mse_kcr_<p> from its own parameter, RMSE, bias
-// and their standard errors; a failed trial's values never enter them.
+// and their standard errors over the converged trials (suffix _converged): a failed trial's
+// values never enter them.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,24 +55,30 @@ TEST(SummaryColumns, EveryNonMedianColumnOfHandMadeRecords) {
         std::vector<std::string>{"p0", "p1", "p2", "p3", "p4", "p5"}}) {
     const Study study = one_cell_study(params);
     const int dof = static_cast<int>(params.size());
-    const auto rows = parse_csv_rows(summary_csv(study, summarize(hand_made_records(dof), 1, 1, 0)));
+    const auto rows =
+        parse_csv_rows(summary_csv(study, summarize(hand_made_records(dof), 1, 1, 0)));
     ASSERT_EQ(rows.size(), 1u);
     const auto& row = rows[0];
     EXPECT_EQ(csv_number(row, "trials"), 4);
     EXPECT_EQ(csv_number(row, "failures"), 1);
     EXPECT_DOUBLE_EQ(csv_number(row, "failure_rate"), 0.25);
     EXPECT_DOUBLE_EQ(csv_number(row, "mean_iterations"), (1 + 2 + 3 + 10) / 4.0);  // every trial
-    EXPECT_DOUBLE_EQ(csv_number(row, "rmse_center"), std::sqrt((9.0 + 16.0 + 144.0) / 3.0));
-    EXPECT_DOUBLE_EQ(csv_number(row, "bias_radius"), 1.0);
-    EXPECT_DOUBLE_EQ(csv_number(row, "se_bias_radius"), 3.0 / std::sqrt(3.0));
+    EXPECT_DOUBLE_EQ(csv_number(row, "rmse_center_converged"),
+                     std::sqrt((9.0 + 16.0 + 144.0) / 3.0));
+    EXPECT_DOUBLE_EQ(csv_number(row, "bias_radius_converged"), 1.0);
+    EXPECT_DOUBLE_EQ(csv_number(row, "se_bias_radius_converged"), 3.0 / std::sqrt(3.0));
+    // Over all trials the failure counts as an infinite error (the plain columns).
+    EXPECT_EQ(csv_number(row, "rmse_center"), std::numeric_limits<double>::infinity());
     // q has one degree of freedom per KCR parameter: its mean is divided by dof.
     EXPECT_EQ(csv_number(row, "q_dof"), dof);
-    EXPECT_DOUBLE_EQ(csv_number(row, "q_mean_ratio"), 5.0 / dof);
-    EXPECT_DOUBLE_EQ(csv_number(row, "se_q_mean_ratio"), std::sqrt(13.0) / std::sqrt(3.0) / dof);
+    EXPECT_DOUBLE_EQ(csv_number(row, "q_mean_ratio_converged"), 5.0 / dof);
+    EXPECT_DOUBLE_EQ(csv_number(row, "se_q_mean_ratio_converged"),
+                     std::sqrt(13.0) / std::sqrt(3.0) / dof);
     for (int k = 0; k < dof; ++k) {
       const std::string p = params[static_cast<std::size_t>(k)];
-      EXPECT_DOUBLE_EQ(csv_number(row, "mse_kcr_" + p), 2.0 * (k + 1)) << p;
-      EXPECT_DOUBLE_EQ(csv_number(row, "se_mse_kcr_" + p), (k + 1) / std::sqrt(3.0)) << p;
+      EXPECT_DOUBLE_EQ(csv_number(row, "mse_kcr_" + p + "_converged"), 2.0 * (k + 1)) << p;
+      EXPECT_DOUBLE_EQ(csv_number(row, "se_mse_kcr_" + p + "_converged"), (k + 1) / std::sqrt(3.0))
+          << p;
     }
   }
 }
