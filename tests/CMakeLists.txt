@@ -2,7 +2,7 @@ include(ArcidTesting)
 find_package(Boost 1.74 REQUIRED COMPONENTS random)
 find_package(Threads REQUIRED)
 
-add_library(arcid_test_support STATIC support/arcs.cpp support/arcs3.cpp)
+add_library(arcid_test_support STATIC support/arcs.cpp support/arcs3.cpp support/csv_rows.cpp)
 target_include_directories(arcid_test_support PUBLIC support)
 target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest::gtest)
 arcid_set_warnings(arcid_test_support)
@@ -44,10 +44,12 @@ if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
 endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+          experiments/test_summary_columns.cpp experiments/test_study_kcr.cpp
           experiments/test_axis_methods.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
-  SOURCES experiments/test_adversarial.cpp
+  SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp
+          experiments/test_adversarial_expectations.cpp
   LIBS arcid::experiments)
 # Under ASan a fit is ~10× slower: 2000 trials make a run as long as 20000 in Release.
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
@@ -65,9 +67,17 @@ if(ARCID_WITH_MPI)
   set_tests_properties(experiments.mpi_two_ranks PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
-# The report's finding generator is internal to the library: the test reads its header.
+# The fuzz targets' pass rule (fuzz/run_fuzz.sh), with stand-in fuzzers: runs in every build.
+add_test(NAME fuzz.pass_rule
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/check_pass_rule.sh
+          ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh)
+add_test(NAME reports.ankle_finding
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_ankle_finding.sh $<TARGET_FILE:arcid>
+          ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture/ankle-workspace)
+set_tests_properties(reports.ankle_finding PROPERTIES PASS_REGULAR_EXPRESSION "ankle finding: ok")
+# The report's internal helpers (finding generator, rank correlation): the tests read their headers.
 arcid_add_test(test_reports
-  SOURCES reports/test_findings.cpp
+  SOURCES reports/test_findings.cpp reports/test_rank_correlation.cpp
   LIBS arcid::reports arcid::experiments)
 target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 add_test(NAME reports.fixture

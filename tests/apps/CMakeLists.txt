@@ -148,3 +148,4 @@ arcid_cli_test(axis_unknown_marker
 arcid_cli_test(axis_bad_reference
   ARGS axis --method gl --distal ${FIXTURES}/hinge_distal.csv --reference 1,2
   EXIT 2 STDERR "--reference")
+include(${CMAKE_CURRENT_SOURCE_DIR}/json_contract.cmake)

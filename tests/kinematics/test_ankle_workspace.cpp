@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "arcid/kinematics/ankle_workspace.hpp"
 
@@ -28,6 +30,26 @@ TEST(AnkleWorkspace, Table1WithinTheStatedTolerance) {
   // docs/kinematics.md §1.3: the model reproduces Table 1 to 1.4 mm (inputs rounded to 0.1 mm).
   const PositionRanges t1 = pf_position_ranges(AnkleModel{});
   expect_ranges_near(t1, seed_ankle_workspace().table1, 1.45);
+}
+
+TEST(AnkleWorkspace, Table1PerEntryAtTheModelsPrecision) {
+  // Each entry pinned to what the model computes, at the refinement's precision (kRefined), and
+  // its difference from the seed stated entry by entry: the blanket 1.45 mm above is the largest
+  // of them (Y max), the others are far smaller, and a change that moved one by 0.1 mm would pass
+  // the blanket check.
+  const PositionRanges t1 = pf_position_ranges(AnkleModel{});
+  const PositionRanges seed = seed_ankle_workspace().table1;
+  const double model[6] = {-32.506929837, 22.254361290, -20.043377282,
+                           23.403756619,  -3.051478278, 13.979336110};
+  const double got[6] = {t1.x.min, t1.x.max, t1.y.min, t1.y.max, t1.z.min, t1.z.max};
+  const double published[6] = {seed.x.min, seed.x.max, seed.y.min,
+                               seed.y.max, seed.z.min, seed.z.max};
+  // Model − seed, mm (the seed's inputs are rounded to 0.1 mm; docs/kinematics.md §1.3).
+  const double difference[6] = {0.993, -0.146, -0.443, 1.404, -0.251, -0.421};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(got[k], model[k], kRefined) << "entry " << k;
+    EXPECT_NEAR(got[k] - published[k], difference[k], 0.0005) << "entry " << k;
+  }
 }
 
 TEST(AnkleWorkspace, Table2WithinItsRounding) {
@@ -72,6 +94,31 @@ TEST(AnkleWorkspace, PerturbAxesMovesTheAnatomicalAngles) {
   // The transverse angles are unchanged by a pure tilt.
   const auto rot = [](const Eigen::Vector3d& u) { return std::atan2(u.y(), -u.z()); };
   EXPECT_NEAR(rot(moved.uaj_direction), rot(nominal.uaj_direction), 1e-12);
+}
+
+TEST(AnkleWorkspace, EachOffsetMovesItsOwnAngleOnly) {
+  // The four angles of ankle_workspace.hpp, read back from the directions: UAJ tilt t and
+  // rotation φ, STJ elevation e and deviation ψ (degrees). Offset k alone moves angle k by its
+  // value in degrees and leaves the other three.
+  const auto angles = [](const AnkleParameters& p) {
+    const Eigen::Vector3d& u = p.uaj_direction;
+    const Eigen::Vector3d& v = p.stj_direction;
+    return std::array<double, 4>{std::asin(u.x()) / kRadPerDeg,
+                                 std::atan2(u.y(), -u.z()) / kRadPerDeg,
+                                 std::asin(v.x()) / kRadPerDeg,
+                                 std::atan2(v.z(), v.y()) / kRadPerDeg};
+  };
+  const AnkleParameters nominal = AnkleParameters::dul_johnson();
+  const std::array<double, 4> before = angles(nominal);
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::array<double, 4> offsets{0, 0, 0, 0};
+    offsets[k] = 2.5;
+    const std::array<double, 4> after = angles(perturb_axes(nominal, offsets));
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_NEAR(after[j] - before[j], j == k ? 2.5 : 0.0, 1e-12) << "offset " << k << ", angle "
+                                                                   << j;
+    }
+  }
 }
 
 TEST(AnkleWorkspace, Table3ContainsTable1AndCollapsesToItWithoutUncertainty) {
@@ -128,6 +175,63 @@ TEST(AnkleWorkspace, AxisAngles) {
   const AnkleWorkspace w = compute_ankle_workspace(AnkleParameters::dul_johnson(), cheap);
   EXPECT_NEAR(w.knee_uaj_deg, 38.23, 0.01);
   EXPECT_NEAR(w.uaj_stj_deg, 60.21, 0.01);
+}
+
+TEST(AnkleWorkspace, UncertaintyIsIsmanAndInmansStandardDeviations) {
+  // Isman & Inman (1969): UAJ 80° ± 4° to the tibia, 84° ± 7° to the foot's axis; STJ elevation
+  // 41° ± 9°, deviation 23° ± 11°. k scales every half-width.
+  const AnkleUncertainty one = AnkleUncertainty::isman_inman();
+  EXPECT_EQ(one.uaj_tilt, 4.0);
+  EXPECT_EQ(one.uaj_rotation, 7.0);
+  EXPECT_EQ(one.stj_elevation, 9.0);
+  EXPECT_EQ(one.stj_deviation, 11.0);
+  const AnkleUncertainty two = AnkleUncertainty::isman_inman(2.5);
+  EXPECT_EQ(two.uaj_tilt, 10.0);
+  EXPECT_EQ(two.uaj_rotation, 17.5);
+  EXPECT_EQ(two.stj_elevation, 22.5);
+  EXPECT_EQ(two.stj_deviation, 27.5);
+}
+
+// Table 3 one uncertain angle at a time, against brute force: the union over the angle's corner
+// and interior levels of the refined Table 1 ranges of the perturbed model. The 6-D search may
+// only find more extreme values (it refines the angle too), and no more than the brute force's
+// level spacing allows: measured ≤ 2.3e-4 mm, bound 5e-3 mm. A wrong offset or degrees read as
+// radians move an entry by 0.3-1.2 mm.
+TEST(AnkleWorkspace, Table3PerUncertainAngleAgainstBruteForce) {
+  const AnkleParameters nominal = AnkleParameters::dul_johnson();
+  const AnkleUncertainty full = AnkleUncertainty::isman_inman();
+  const std::array<double, 4> half_widths{full.uaj_tilt, full.uaj_rotation, full.stj_elevation,
+                                          full.stj_deviation};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE("uncertain angle " + std::to_string(k));
+    WorkspaceOptions one;
+    one.uncertainty = AnkleUncertainty::isman_inman(0.0);
+    double* widths[] = {&one.uncertainty.uaj_tilt, &one.uncertainty.uaj_rotation,
+                        &one.uncertainty.stj_elevation, &one.uncertainty.stj_deviation};
+    *widths[k] = half_widths[k];
+    const PositionRanges t3 = extended_pf_position_ranges(nominal, one);
+    PositionRanges brute = pf_position_ranges(AnkleModel(nominal));
+    for (int level = -4; level <= 4; ++level) {
+      std::array<double, 4> offsets{0, 0, 0, 0};
+      offsets[k] = half_widths[k] * level / 4.0;
+      const PositionRanges r = pf_position_ranges(AnkleModel(perturb_axes(nominal, offsets)));
+      brute.x = {std::min(brute.x.min, r.x.min), std::max(brute.x.max, r.x.max)};
+      brute.y = {std::min(brute.y.min, r.y.min), std::max(brute.y.max, r.y.max)};
+      brute.z = {std::min(brute.z.min, r.z.min), std::max(brute.z.max, r.z.max)};
+    }
+    const auto expect_extreme = [](double search, double grid, bool is_min, const char* what) {
+      // At least as extreme as the brute force (less a refinement step), at most 5e-3 mm more.
+      const double beyond = is_min ? grid - search : search - grid;
+      EXPECT_GE(beyond, -kRefined) << what;
+      EXPECT_LE(beyond, 5e-3) << what;
+    };
+    expect_extreme(t3.x.min, brute.x.min, true, "x min");
+    expect_extreme(t3.x.max, brute.x.max, false, "x max");
+    expect_extreme(t3.y.min, brute.y.min, true, "y min");
+    expect_extreme(t3.y.max, brute.y.max, false, "y max");
+    expect_extreme(t3.z.min, brute.z.min, true, "z min");
+    expect_extreme(t3.z.max, brute.z.max, false, "z max");
+  }
 }
 
 }  // namespace
