@@ -32,9 +32,11 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <span>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "arcid/core/file_io.hpp"
 #include "arcid/core/lines.hpp"
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
@@ -430,37 +432,34 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
                       const std::map<std::string, McRate>& mc,
                       const std::vector<IterationRow>& iterations, const std::string& command,
                       const std::string& load_before, double wall_s) {
-  std::filesystem::create_directories(dir);
-  std::ofstream summary(dir / "summary.csv");
+  std::ostringstream summary;
   summary.precision(6);
   summary << "benchmark,cpu_ns_per_fit,ns_per_point,ratio_to_moments\n";
   for (const SummaryRow& r : rows) {
     summary << r.benchmark << ',' << r.ns << ',' << r.ns_per_point << ',' << r.ratio << '\n';
   }
-  std::ofstream mc_csv(dir / "mc.csv");
+  std::ostringstream mc_csv;
   mc_csv << "benchmark,fits_per_second_wall,fits_per_cpu_second\n";
   for (const auto& [name, r] : mc) {
     mc_csv << name << ',' << r.fits_per_second << ',' << r.fits_per_cpu_second << '\n';
   }
-  std::ofstream it_csv(dir / "iterations.csv");
+  std::ostringstream it_csv;
   it_csv << "method,n,median_iterations,max_iterations\n";
   for (const IterationRow& r : iterations) {
     it_csv << r.method << ',' << r.n << ',' << r.median << ',' << r.max << '\n';
   }
-  const nlohmann::ordered_json manifest = {
-      {"experiment", "benchmarks"},
-      {"reproduces", "new: speed of every fitter against the one-pass moments kernel (issue 7)"},
-      {"seed", 2026},
-      {"trials", 1},
-      {"threads", 1},
-      {"git_revision", exp::git_revision()},
-      {"build_type", exp::build_type()},
-      {"wall_time_s", wall_s},
-      {"command", command},
-      {"load_average_before", load_before},
-      {"load_average_after", load_average()},
-      {"files", {"summary.csv", "mc.csv", "iterations.csv"}}};
-  std::ofstream(dir / "manifest.json") << manifest.dump(2) << '\n';
+  write_file_atomic(dir / "summary.csv", summary.str());
+  write_file_atomic(dir / "mc.csv", mc_csv.str());
+  write_file_atomic(dir / "iterations.csv", it_csv.str());
+  const nlohmann::ordered_json details = {{"command", command},
+                                          {"load_average_before", load_before},
+                                          {"load_average_after", load_average()}};
+  exp::write_manifest(
+      dir,
+      exp::ManifestHeader{"benchmarks",
+                          "new: speed of every fitter against the one-pass moments kernel (issue 7)",
+                          2026, 1, 1},
+      details, {"summary.csv", "mc.csv", "iterations.csv"}, wall_s);
 }
 
 }  // namespace
@@ -502,7 +501,7 @@ int main(int argc, char** argv) {
   const std::vector<IterationRow> iterations = geometric_iterations();
   const std::string table = markdown(rows, reporter.mc(), iterations);
   std::fputs(table.c_str(), stdout);
-  if (!summary_path.empty()) std::ofstream(summary_path) << table;
+  if (!summary_path.empty()) write_file_atomic(summary_path, table);
   if (!report_dir.empty()) {
     write_report_dir(
         report_dir, rows, reporter.mc(), iterations, command, load_before,

@@ -1,3 +1,3 @@
 arcid_add_module(core
-  SOURCES src/status.cpp src/types.cpp src/lines.cpp src/normalize.cpp src/residuals.cpp src/csv.cpp
+  SOURCES src/status.cpp src/types.cpp src/lines.cpp src/normalize.cpp src/residuals.cpp src/csv.cpp src/file_io.cpp src/length_unit.cpp
   PUBLIC_DEPS Eigen3::Eigen)

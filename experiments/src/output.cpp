@@ -1,27 +1,10 @@
 #include "arcid/experiments/output.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 namespace arcid::exp {
-
-void write_file_atomic(const std::filesystem::path& path, std::string_view contents) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp =
-      path.string() + ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("write failed: " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 std::string format_double(double v) {
   if (std::isnan(v)) return "nan";

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "arcid/experiments/output.hpp"
+#include "arcid/experiments/progress.hpp"
 #include "arcid/experiments/version.hpp"
 
 #ifdef _OPENMP
@@ -25,11 +26,15 @@
 namespace arcid::exp {
 namespace {
 
-// Progress bar with ETA on stderr, drawn by its own thread so workers only bump a counter.
+// Progress line on stderr (progress.hpp), drawn by its own thread so workers only bump a
+// counter. `resumed` of the `total` units were done by an earlier run.
 class Progress {
  public:
-  Progress(std::string label, std::int64_t total, bool enabled)
-      : label_(std::move(label)), total_(total), enabled_(enabled && ::isatty(STDERR_FILENO)) {
+  Progress(std::string label, std::int64_t total, std::int64_t resumed, bool enabled)
+      : label_(std::move(label)),
+        eta_(total, resumed),
+        done_(resumed),
+        enabled_(enabled && ::isatty(STDERR_FILENO)) {
     if (enabled_) thread_ = std::thread([this] { loop(); });
   }
   ~Progress() {
@@ -50,23 +55,19 @@ class Progress {
     std::unique_lock lock(mutex_);
     while (!cv_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) draw();
   }
-  void draw() const {
-    const auto done = done_.load(std::memory_order_relaxed);
-    const double frac = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+  void draw() {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(frac * kWidth);
-    std::fprintf(stderr, "\r%s [%-*s] %3d%%  ETA %5.0fs ", label_.c_str(), kWidth,
-                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 static_cast<int>(100 * frac), eta);
+    eta_.update(elapsed, done_.load(std::memory_order_relaxed));
+    const std::string line =
+        progress_line(label_, eta_.fraction(), eta_.seconds_left(), terminal_columns());
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());  // clear what a longer line left
     std::fflush(stderr);
   }
   std::string label_;
-  std::int64_t total_;
+  EtaEstimator eta_;
+  std::atomic<std::int64_t> done_;
   bool enabled_;
-  std::atomic<std::int64_t> done_{0};
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::mutex mutex_;
   std::condition_variable cv_;
@@ -240,11 +241,13 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
   if (cfg.checkpoint) std::filesystem::create_directories(cfg.out / ".units");
   // Units this process computes: its share, less those already saved by an earlier run.
   std::vector<std::int64_t> todo;
+  std::int64_t share = 0;
   for (std::int64_t u = cfg.rank; u < n_units; u += cfg.ranks) {
+    ++share;
     if (cfg.resume && load_unit(unit_path(cfg, u), fingerprint, unit_records(u))) continue;
     todo.push_back(u);
   }
-  Progress progress(study.experiment, static_cast<std::int64_t>(todo.size()),
+  Progress progress(study.experiment, share, share - static_cast<std::int64_t>(todo.size()),
                     cfg.progress && cfg.rank == 0);
   const int threads = resolve_threads(cfg);
   std::atomic<bool> stopped{false};
@@ -292,24 +295,33 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
   return records;
 }
 
-void write_manifest(const std::filesystem::path& dir, const std::string& experiment,
-                    const std::string& reproduces, const RunConfig& cfg, std::int64_t trials,
+void write_manifest(const std::filesystem::path& dir, const ManifestHeader& header,
                     const nlohmann::ordered_json& details, const std::vector<std::string>& files,
                     double wall_seconds) {
-  nlohmann::ordered_json manifest = {{"experiment", experiment},
-                                     {"reproduces", reproduces},
+  nlohmann::ordered_json manifest = {{"experiment", header.experiment},
+                                     {"reproduces", header.reproduces},
                                      {"git_revision", git_revision()},
                                      {"build_type", build_type()},
-                                     {"seed", cfg.seed},
-                                     {"trials", trials},
-                                     {"threads", resolve_threads(cfg)},
-                                     {"ranks", cfg.ranks},
-                                     {"unit_size", cfg.unit_size},
-                                     {"quick", cfg.quick}};
+                                     {"seed", header.seed},
+                                     {"trials", header.trials},
+                                     {"threads", header.threads},
+                                     {"ranks", header.ranks},
+                                     {"unit_size", header.unit_size},
+                                     {"quick", header.quick}};
   for (const auto& [key, value] : details.items()) manifest[key] = value;
   manifest["wall_time_s"] = wall_seconds;
   manifest["files"] = files;
   write_file_atomic(dir / "manifest.json", manifest.dump(2) + "\n");
+}
+
+void write_manifest(const std::filesystem::path& dir, const std::string& experiment,
+                    const std::string& reproduces, const RunConfig& cfg, std::int64_t trials,
+                    const nlohmann::ordered_json& details, const std::vector<std::string>& files,
+                    double wall_seconds) {
+  write_manifest(dir,
+                 ManifestHeader{experiment, reproduces, cfg.seed, trials, resolve_threads(cfg),
+                                cfg.ranks, cfg.unit_size, cfg.quick},
+                 details, files, wall_seconds);
 }
 
 std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "arcid/core/file_io.hpp"
 #include "gnuplot.hpp"
 #include "sections.hpp"
 
@@ -44,7 +45,10 @@ constexpr std::array kSections{
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ":0: cannot open file");
+  if (!in) {
+    throw std::runtime_error("cannot open " + path.string() + " (" + open_failure_reason(path) +
+                             ")");
+  }
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
@@ -52,16 +56,21 @@ nlohmann::json read_manifest(const std::filesystem::path& path) {
   }
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
+// What `arcid report --in` needs, for the error when a folder holds none of it.
+constexpr const char* kExpectedInput =
+    "expected a folder holding one folder per experiment, each with a manifest.json (the --out "
+    "of `arcid reproduce`, or the parent of `arcid run --out` folders)";
 
 }  // namespace
 
 ReportFiles write_report(const std::filesystem::path& in, const std::filesystem::path& out) {
-  std::filesystem::create_directories(out / "figures");
+  if (!std::filesystem::is_directory(in)) {
+    throw std::invalid_argument(in.string() + " is not a folder: " + kExpectedInput);
+  }
+  if (std::filesystem::exists(in / "manifest.json")) {
+    throw std::invalid_argument(in.string() + " is one experiment's output folder: " +
+                                kExpectedInput);
+  }
   Document doc;
   ReportFiles files;
   files.figures = gnuplot_available();
@@ -76,17 +85,19 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
       dirs.push_back(in / e.experiment);
     }
   }
-  if (std::filesystem::is_directory(in)) {
-    std::vector<std::filesystem::path> others;
-    for (const auto& entry : std::filesystem::directory_iterator(in)) {
-      if (std::filesystem::exists(entry.path() / "manifest.json") &&
-          std::find(dirs.begin(), dirs.end(), entry.path()) == dirs.end()) {
-        others.push_back(entry.path());
-      }
+  std::vector<std::filesystem::path> others;
+  for (const auto& entry : std::filesystem::directory_iterator(in)) {
+    if (std::filesystem::exists(entry.path() / "manifest.json") &&
+        std::find(dirs.begin(), dirs.end(), entry.path()) == dirs.end()) {
+      others.push_back(entry.path());
     }
-    std::sort(others.begin(), others.end());
-    dirs.insert(dirs.end(), others.begin(), others.end());
   }
+  std::sort(others.begin(), others.end());
+  dirs.insert(dirs.end(), others.begin(), others.end());
+  if (dirs.empty()) {
+    throw std::invalid_argument(in.string() + " holds no experiment output: " + kExpectedInput);
+  }
+  std::filesystem::create_directories(out / "figures");
   for (const auto& dir : dirs) {
     const nlohmann::json manifest = read_manifest(dir / "manifest.json");
     const std::string name = manifest.value("experiment", dir.filename().string());
@@ -115,8 +126,8 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
   }
   files.markdown = out / "report.md";
   files.html = out / "index.html";
-  write_text(files.markdown, doc.markdown());
-  write_text(files.html, doc.html("arcid reproduction report"));
+  write_file_atomic(files.markdown, doc.markdown());
+  write_file_atomic(files.html, doc.html("arcid reproduction report"));
   return files;
 }
 

@@ -9,11 +9,9 @@
 #include <string_view>
 #include <vector>
 
-namespace arcid::exp {
+#include "arcid/core/file_io.hpp"  // write_file_atomic, the writer of every output
 
-// Writes `contents` to `path` atomically (temporary file in the same directory + rename).
-// Throws std::runtime_error on I/O failure.
-void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
+namespace arcid::exp {
 
 // Shortest round-trip decimal form; "nan", "inf", "-inf" for non-finite values.
 std::string format_double(double v);

@@ -89,8 +89,26 @@ int resolve_threads(const RunConfig& cfg);
 void write_study(const Study& study, const std::vector<TrialRecord>& records, std::int64_t trials,
                  const RunConfig& cfg, const std::filesystem::path& dir, double wall_seconds);
 
-// The manifest of any experiment run: provenance, configuration and the files written. Written
-// last (atomically), so its presence marks a complete output folder.
+// The provenance and configuration every manifest.json starts with (the revision and build
+// type are added by write_manifest).
+struct ManifestHeader {
+  std::string experiment;
+  std::string reproduces;
+  std::uint64_t seed = 0;
+  std::int64_t trials = 0;
+  int threads = 1;
+  int ranks = 1;
+  std::int64_t unit_size = 0;
+  bool quick = false;
+};
+
+// The manifest of any output folder (experiment runs, the benchmarks): the header, the
+// details, the wall time and the files written. Written last (atomically), so its presence
+// marks a complete output folder.
+void write_manifest(const std::filesystem::path& dir, const ManifestHeader& header,
+                    const nlohmann::ordered_json& details, const std::vector<std::string>& files,
+                    double wall_seconds);
+// The same for an experiment run under `cfg`.
 void write_manifest(const std::filesystem::path& dir, const std::string& experiment,
                     const std::string& reproduces, const RunConfig& cfg, std::int64_t trials,
                     const nlohmann::ordered_json& details, const std::vector<std::string>& files,

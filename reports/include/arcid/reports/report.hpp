@@ -14,8 +14,10 @@ struct ReportFiles {
   bool figures = false;  // false when gnuplot is not available (the text says so)
 };
 
-// `in` holds <experiment>/manifest.json folders; the report goes to `out` (created).
-// Throws std::runtime_error for unreadable or malformed inputs (naming file and line).
+// `in` holds <experiment>/manifest.json folders; the report goes to `out` (created), its
+// report.md and index.html written atomically. Throws std::invalid_argument, before creating
+// anything, when `in` is not a folder or holds no experiment output (saying what it expected),
+// and std::runtime_error for unreadable or malformed inputs (naming file and line).
 ReportFiles write_report(const std::filesystem::path& in, const std::filesystem::path& out);
 
 }  // namespace arcid::reports
