@@ -1,5 +1,5 @@
 // libFuzzer target: the CSV point reader on arbitrary bytes. The first byte picks 2D or 3D.
-// Properties: it either throws CsvError with a line number inside the input, or returns a
+// Properties: it either throws CsvError with a line number inside the input (0: the whole input), or returns a
 // matrix with the requested number of rows. Any other exception, a crash or a sanitizer report
 // is a bug.
 #include <cstddef>
@@ -19,8 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Eigen::MatrixXd points = arcid::read_points_csv(in, dims, "fuzz");
     arcid::fuzz::require(points.rows() == dims);
   } catch (const arcid::CsvError& e) {
-    // Lines are 1-based; a file has at most one line per byte (plus the last, unterminated one).
-    arcid::fuzz::require(e.line() >= 1 && e.line() <= static_cast<int>(text.size()) + 1);
+    // Lines are 1-based (0: the whole input, e.g. no data rows); a file has at most one line per
+    // byte (plus the last, unterminated one).
+    arcid::fuzz::require(e.line() >= 0 && e.line() <= static_cast<int>(text.size()) + 1);
   }
   return 0;
 }

@@ -8,7 +8,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_file_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
@@ -23,7 +23,7 @@ arcid_add_test(test_generators
 arcid_add_test(test_kinematics_robot
   SOURCES kinematics/test_robot_kinematics.cpp kinematics/test_robot_jacobian.cpp
           kinematics/test_robot_design.cpp kinematics/test_robot_tuning.cpp
-          kinematics/test_robot_trajectory.cpp
+          kinematics/test_robot_trajectory.cpp kinematics/test_patient_axes_input.cpp
   LIBS arcid::kinematics Boost::random)
 arcid_add_test(test_fitters_fit3d
   SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
@@ -33,10 +33,15 @@ arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp
   LIBS arcid::fitters arcid::kinematics)
 
+arcid_add_test(test_interchange
+  SOURCES interchange/test_json_codec.cpp
+  LIBS arcid::interchange)
+
 add_subdirectory(apps)
 add_subdirectory(install)
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+          experiments/test_progress.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp

@@ -6,6 +6,20 @@
 
 namespace arcid {
 
+std::string_view to_string(LinePairKind kind) {
+  switch (kind) {
+    case LinePairKind::skew:
+      return "skew";
+    case LinePairKind::intersecting:
+      return "intersecting";
+    case LinePairKind::parallel:
+      return "parallel";
+    case LinePairKind::coincident:
+      return "coincident";
+  }
+  return "unknown";
+}
+
 double angle_between_lines(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   return std::atan2(u.cross(v).norm(), std::abs(u.dot(v)));
 }

@@ -8,6 +8,8 @@
 // about z_i, α the angle from z_i to z_{i+1} about x_{i+1}.
 #pragma once
 
+#include <string_view>
+
 #include <Eigen/Core>
 
 #include "arcid/core/types.hpp"
@@ -22,6 +24,8 @@ struct DhParameters {
 };
 
 enum class LinePairKind { skew, intersecting, parallel, coincident };
+
+std::string_view to_string(LinePairKind kind);  // "skew", "intersecting", ...
 
 struct CommonNormal {
   LinePairKind kind = LinePairKind::skew;
