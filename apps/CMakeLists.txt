@@ -11,11 +11,16 @@ add_executable(arcid
   cmd_identify.cpp
   cmd_ankle.cpp
   cmd_robot.cpp
+  cmd_robot_tune.cpp
+  cmd_robot_trajectory.cpp
+  robot_common.cpp
+  robot_print.cpp
   cmd_run.cpp
 )
 target_link_libraries(arcid PRIVATE
   arcid::fitters
   arcid::kinematics
+  arcid::interchange
   arcid::experiments
   arcid::reports
   CLI11::CLI11

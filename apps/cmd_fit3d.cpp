@@ -10,9 +10,10 @@
 #include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
-#include "fit3d_json.hpp"
-#include "json_io.hpp"
+#include "arcid/interchange/json_codec.hpp"
 #include "method_args.hpp"
+#include "option_checks.hpp"
+#include "point_input.hpp"
 
 namespace arcid::cli {
 
@@ -20,7 +21,8 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::string plane = "svd";
     std::string circle = "geometric3d";
-    std::string input = "-";
+    std::string input;  // empty: standard input unless it is a terminal
+    PointInputArgs points;
     bool json = false;
   };
   static Args args;
@@ -28,13 +30,20 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--plane", args.plane, "Plane method (see `arcid list`)")->capture_default_str();
   cmd->add_option("--circle", args.circle, "3D circle method (see `arcid list`)")
       ->capture_default_str();
-  cmd->add_option("--input", args.input, "CSV file, or - for standard input")
-      ->capture_default_str();
+  cmd->add_option("--input", args.input,
+                  "CSV file, or - for standard input (the default when it is not a terminal)")
+      ->check(non_empty());
+  add_point_input_options(cmd, args.points);
   cmd->add_flag("--json", args.json, "Machine-readable output");
-  cmd->callback([&exit_code] {
+  cmd->callback([cmd, &exit_code] {
     const PlaneMethod* plane = &plane_method_arg(args.plane);
     const Circle3Method* circle = &circle3_method_arg(args.circle);
-    const Eigen::Matrix3Xd points = read_points3(args.input);
+    if (!resolve_input(args.input)) {
+      std::cerr << "arcid fit3d: no --input and standard input is a terminal\n" << cmd->help();
+      exit_code = 2;
+      return;
+    }
+    const Eigen::Matrix3Xd points = read_points3(args.input, csv_options(args.points));
     const Circle3Fit fit = circle->fit(points, *plane);
     const bool written = fit.summary.output_written;
     const double rms_residual = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
@@ -54,18 +63,18 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
           {"circle_method", circle->name},
           {"status", to_string(fit.summary.status)},
           {"message", fit.summary.message},
-          {"plane", {{"normal", to_json_array(fit.plane.normal)}, {"offset", fit.plane.offset}}},
+          {"plane", {{"normal", interchange::to_json_array(fit.plane.normal)}, {"offset", fit.plane.offset}}},
           {"circle",
-           {{"center", to_json_array(fit.circle.center)},
-            {"normal", to_json_array(fit.circle.normal)},
+           {{"center", interchange::to_json_array(fit.circle.center)},
+            {"normal", interchange::to_json_array(fit.circle.normal)},
             {"radius", fit.circle.radius}}},
-          {"axis",
-           {{"point", to_json_array(axis.point)}, {"direction", to_json_array(axis.direction)}}},
+          {"axis", interchange::axis_to_json(axis)},
           {"iterations", fit.summary.iterations},
           {"rms_residual", rms_residual},
-          {"observability", observability_json(circle_obs, kCircle3JacobianName)},
-          {"plane_observability", observability_json(plane_obs, kPlaneJacobianName)},
-          {"center_observability", observability_json(center_obs, kCenterJacobianName)}};
+          {"length_unit", length_unit_name(args.points)},
+          {"observability", interchange::observability_to_json(circle_obs, interchange::kCircle3JacobianName)},
+          {"plane_observability", interchange::observability_to_json(plane_obs, interchange::kPlaneJacobianName)},
+          {"center_observability", interchange::observability_to_json(center_obs, interchange::kCenterJacobianName)}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);
@@ -80,6 +89,7 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
                 << fit.summary.message << ")\nplane normal   " << v(fit.plane.normal)
                 << "\nplane offset   " << fit.plane.offset << "\ncentre         "
                 << v(fit.circle.center) << "\nradius         " << fit.circle.radius
+                << "\nunit           " << length_unit_name(args.points)
                 << "\naxis direction " << v(axis.direction) << "\niterations     "
                 << fit.summary.iterations << "\nrms residual   " << rms_residual
                 << "\nobservability  rank " << circle_obs.rank << " of 6, O4 " << circle_obs.o4

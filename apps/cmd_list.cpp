@@ -1,11 +1,32 @@
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
 
 namespace arcid::cli {
+namespace {
+
+// Columns as wide as their longest entry plus two spaces, so none run together.
+template <typename Methods>
+void print_table(const char* title, const Methods& methods) {
+  std::size_t name_width = 0, family_width = 0;
+  for (const auto& m : methods) {
+    name_width = std::max(name_width, std::string_view(m.name).size());
+    family_width = std::max(family_width, to_string(m.family).size());
+  }
+  std::cout << title << '\n';
+  for (const auto& m : methods) {
+    std::cout << "  " << std::left << std::setw(static_cast<int>(name_width + 2)) << m.name
+              << std::setw(static_cast<int>(family_width + 2)) << to_string(m.family) << "min "
+              << m.min_points << "  " << m.reference << '\n';
+  }
+}
+
+}  // namespace
 
 void add_list_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("list", "List every registered method");
@@ -37,21 +58,10 @@ void add_list_command(CLI::App& app, int& exit_code) {
       }
       std::cout << out.dump(2) << '\n';
     } else {
-      std::cout << "2D circle fitters (arcid fit2d --method NAME):\n";
-      for (const auto& m : circle2_methods()) {
-        std::cout << "  " << std::left << std::setw(14) << m.name << std::setw(11)
-                  << to_string(m.family) << "min " << m.min_points << "  " << m.reference << '\n';
-      }
-      std::cout << "\n3D plane fitters (arcid fit3d --plane NAME):\n";
-      for (const auto& m : plane_methods()) {
-        std::cout << "  " << std::left << std::setw(14) << m.name << std::setw(11)
-                  << to_string(m.family) << "min " << m.min_points << "  " << m.reference << '\n';
-      }
-      std::cout << "\n3D circle fitters (arcid fit3d --circle NAME; each after a plane fit):\n";
-      for (const auto& m : circle3_methods()) {
-        std::cout << "  " << std::left << std::setw(26) << m.name << std::setw(11)
-                  << to_string(m.family) << "min " << m.min_points << "  " << m.reference << '\n';
-      }
+      print_table("2D circle fitters (arcid fit2d --method NAME):", circle2_methods());
+      print_table("\n3D plane fitters (arcid fit3d --plane NAME):", plane_methods());
+      print_table("\n3D circle fitters (arcid fit3d --circle NAME; each after a plane fit):",
+                  circle3_methods());
     }
     exit_code = 0;
   });

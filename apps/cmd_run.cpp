@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +12,7 @@
 #include "arcid/reports/report.hpp"
 #include "commands.hpp"
 #include "method_args.hpp"
+#include "option_checks.hpp"
 #include "process_group.hpp"
 
 namespace arcid::cli {
@@ -73,10 +77,23 @@ void run_one(const exp::Experiment& e, const exp::RunConfig& cfg, const exp::Met
       << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
 }
 
+void print_experiments(std::ostream& os) {
+  std::size_t width = 0;
+  for (const auto& e : exp::experiments()) width = std::max(width, e.name.size());
+  for (const auto& e : exp::experiments()) {
+    os << std::left << std::setw(static_cast<int>(width + 2)) << e.name << e.reproduces << '\n';
+  }
+}
+
 void add_common(CLI::App* cmd, RunArgs& a) {
-  cmd->add_option("--trials", a.trials, "Trials per scenario (default: the experiment's)");
-  cmd->add_option("--seed", a.seed, "Master seed")->capture_default_str();
-  cmd->add_option("--threads", a.threads, "Threads (default: all cores)");
+  // 1e9 trials per cell is hours of CPU for the fastest experiment: beyond it is a typo.
+  cmd->add_option("--trials", a.trials, "Trials per scenario (default: the experiment's)")
+      ->check(integer_in<std::int64_t>(1, 1'000'000'000));
+  cmd->add_option("--seed", a.seed, "Master seed")
+      ->capture_default_str()
+      ->check(integer_in<std::uint64_t>(0, std::numeric_limits<std::uint64_t>::max()));
+  cmd->add_option("--threads", a.threads, "Threads (default: all cores)")
+      ->check(integer_in(1, 1024));
   cmd->add_option("--methods", a.methods, "Only these 2D methods (comma-separated)")
       ->delimiter(',');
   cmd->add_flag("--resume", a.resume,
@@ -92,14 +109,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("name", a.name, "Experiment name");
   cmd->add_flag("--list", a.list, "List the experiments");
   add_common(cmd, a);
-  cmd->add_option("--out", a.out, "Output directory")->capture_default_str();
+  cmd->add_option("--out", a.out, "Output directory")->capture_default_str()->check(non_empty());
   cmd->add_flag("--quick", a.quick, "Smoke-test size");
   cmd->callback([&exit_code] {
-    if (a.list) {
-      for (const auto& e : exp::experiments()) {
-        std::cout << std::left << std::setw(28) << e.name << e.reproduces << '\n';
-      }
-      exit_code = 0;
+    if (a.list || a.name.empty()) {
+      // Without a name it is a usage error: the list goes to stderr, stdout stays empty.
+      if (!a.list) std::cerr << "arcid run: name an experiment:\n";
+      print_experiments(a.list ? std::cout : std::cerr);
+      exit_code = a.list ? 0 : 2;
       return;
     }
     const exp::Experiment* e = exp::find_experiment(a.name);
@@ -121,7 +138,7 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
   a.out = "out";
   auto* cmd = app.add_subcommand("reproduce", "Run every experiment, then write the report");
   add_common(cmd, a);
-  cmd->add_option("--out", a.out, "Output directory")->capture_default_str();
+  cmd->add_option("--out", a.out, "Output directory")->capture_default_str()->check(non_empty());
   cmd->add_flag("--quick", a.quick, "Small trial counts (about a minute; CI smoke test)");
   cmd->callback([&exit_code] {
     const auto start = std::chrono::steady_clock::now();
@@ -150,8 +167,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
   static std::string in = "out";
   static std::string out;
   auto* cmd = app.add_subcommand("report", "Render the report from experiment outputs");
-  cmd->add_option("--in", in, "Directory holding one folder per experiment")->capture_default_str();
-  cmd->add_option("--out", out, "Report directory (default: IN/report)");
+  cmd->add_option("--in", in, "Directory holding one folder per experiment")
+      ->capture_default_str()
+      ->check(non_empty());
+  cmd->add_option("--out", out, "Report directory (default: IN/report)")->check(non_empty());
   cmd->callback([&exit_code] {
     const auto report = reports::write_report(in, out.empty() ? in + "/report" : out);
     std::cout << "report: " << report.html.string() << "\n        " << report.markdown.string()

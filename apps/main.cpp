@@ -2,6 +2,9 @@
 #include <exception>
 #include <iostream>
 
+#include <string>
+
+#include "arcid/experiments/version.hpp"
 #include "commands.hpp"
 #include "process_group.hpp"
 
@@ -10,6 +13,9 @@ namespace {
 int run(int argc, char** argv) {
   CLI::App app{"arcid: circle, plane and rotation-axis identification from measured points"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "arcid " + std::string(arcid::exp::version()) + " (revision " +
+                                        std::string(arcid::exp::git_revision()) + ", " +
+                                        std::string(arcid::exp::build_type()) + " build)");
   int exit_code = 0;
   arcid::cli::add_list_command(app, exit_code);
   arcid::cli::add_fit2d_command(app, exit_code);

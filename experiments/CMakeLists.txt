@@ -11,12 +11,13 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
 arcid_add_module(experiments
   SOURCES
-    src/stats.cpp src/kcr.cpp src/records.cpp src/output.cpp src/runner.cpp
+    src/stats.cpp src/kcr.cpp src/records.cpp src/output.cpp src/progress.cpp src/runner.cpp
     src/experiment_registry.cpp src/circle2_study.cpp
     src/exp_fitter_comparison.cpp
     src/exp_noise_arc_sweep.cpp
     src/exp_ankle_workspace.cpp
     src/exp_robot_design.cpp
+    src/robot_trajectory_csv.cpp
     src/identification_study.cpp
     src/exp_identification.cpp
     src/exp_observability.cpp

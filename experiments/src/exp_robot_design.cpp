@@ -6,6 +6,8 @@
 #include <chrono>
 
 #include "arcid/experiments/output.hpp"
+#include "arcid/experiments/robot_trajectory_csv.hpp"
+#include "arcid/kinematics/design_findings.hpp"
 #include "arcid/kinematics/robot_design.hpp"
 #include "arcid/kinematics/robot_trajectory.hpp"
 #include "experiments_list.hpp"
@@ -52,17 +54,10 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   write_file_atomic(dir / "singularity.csv", s.text());
 
   const RobotTrajectory traj = robot_trajectory(g, Exercise{});
-  CsvTable tr({"time_s", "theta_dp_deg", "theta_ie_deg", "omega_rad_s", "leg1_m", "leg2_m",
-               "leg1_velocity_mps", "leg2_velocity_mps", "force1_N", "force2_N", "det_jq_m2"});
-  for (const TrajectorySample& p : traj.samples) {
-    tr.add(p.time).add(p.angles_deg.x()).add(p.angles_deg.y()).add(p.angular_velocity);
-    tr.add(p.leg_lengths.x()).add(p.leg_lengths.y()).add(p.leg_velocities.x());
-    tr.add(p.leg_velocities.y()).add(p.actuator_forces.x()).add(p.actuator_forces.y());
-    tr.add(p.det_jq);
-    tr.end_row();
-  }
-  write_file_atomic(dir / "trajectory.csv", tr.text());
+  write_file_atomic(dir / "trajectory.csv", trajectory_csv(traj));
   const nlohmann::ordered_json details = {
+      // The comparison with the seed's numbers, printed as it is by `arcid robot design`.
+      {"findings", design_findings(d, options.requirements)},
       {"options",
        {{"grid_step_deg", options.step_deg},
         {"d_settings", "D1, D2 ∈ {min, mean, max} of the seed's ranges"},

@@ -16,36 +16,12 @@ void render_robot_design(const SectionContext& ctx) {
   }
   ctx.doc.table({"mode", "quantity", "unit", "arcid", "seed"}, rows,
                 "Design check over θdp ∈ [−40°, 30°] × θie ∈ [−20°, 20°] × D1, D2 settings.");
-  const auto value = [&d](const std::string& mode, const std::string& q) {
-    for (const auto r : d.where("quantity", q)) {
-      if (d.at(r, "mode") == mode) return d.number(r, "value");
-    }
-    return std::nan("");
-  };
+  // The comparison with the seed, computed once by the experiment (as `arcid robot design`
+  // prints it).
   std::vector<std::string> findings;
-  findings.push_back(
-      "Seed mode (largest-eigenvalue bounds of M's rotational block): minimum "
-      "actuator force " +
-      fmt(value("seed", "min_actuator_force"), 4) + " N (seed 675 N) and speed " +
-      fmt(value("seed", "min_actuator_speed"), 3) +
-      " m/s (seed 2.1 m/s): the seed's numbers follow from max √λmax(C) = " +
-      fmt(value("seed", "a_omega_max"), 4) + " m.");
-  findings.push_back("Leg lengths [" + fmt(value("geometry", "leg_length_min"), 3) + ", " +
-                     fmt(value("geometry", "leg_length_max"), 3) +
-                     "] m against the seed's [0.31, 0.56] m; the difference comes from the "
-                     "assumed platform placement (KINEMATICS.md 2.1 [A]), which the seed does "
-                     "not give.");
-  const bool singular = value("constrained", "singular_inside_workspace") > 0.5;
-  findings.push_back(
-      std::string("Constrained mode (the twists the passive chain allows, J_q = J⁻¹S): ") +
-      (singular ? "det J_q changes sign inside the workspace, so no finite actuator force holds "
-                  "every ankle torque everywhere; at neutral 200 N·m needs " +
-                      fmt(value("constrained", "neutral_actuator_force"), 4) +
-                      " N. The seed's rank-2 eigenvalue bound hides this singularity."
-                : "no singularity inside the workspace; minimum actuator force " +
-                      fmt(value("constrained", "min_actuator_force"), 4) + " N.") +
-      " Minimum actuator speed for 10 rad/s: " +
-      fmt(value("constrained", "min_actuator_speed"), 3) + " m/s.");
+  if (ctx.manifest.contains("findings")) {
+    for (const auto& f : ctx.manifest.at("findings")) findings.push_back(f.get<std::string>());
+  }
   const Table s = Table::read(ctx.dir / "singularity.csv");
   std::vector<std::vector<std::string>> srows;
   for (std::size_t r = 0; r < s.rows(); ++r) {

@@ -5,6 +5,7 @@
 
 namespace arcid::exp {
 
+std::string_view version();       // the project version (CMake project())
 std::string_view git_revision();  // `git describe --always --dirty` at configure time
 std::string_view build_type();    // CMAKE_BUILD_TYPE
 

@@ -5,7 +5,7 @@
 // The sole frame [A] — what the tuning needs and `arcid identify` does not give: a frame fixed
 // to the foot at standing with origin on the sole, z up (normal to the sole, toward the shank),
 // x forward along the foot's long axis, y to the left (medial for the right foot); the sole is
-// the plane z = 0. Lengths in metres here (the CLI converts the input's units).
+// the plane z = 0. Lengths in metres here (patient_axes_input.hpp converts measured axes).
 // Foot placement [A]: the sole lies on the platform; with `rotate_foot_to_uaj` (default) the foot
 // is first turned about the vertical through its malleolar point so that the UAJ's horizontal
 // projection is parallel to R1 (otherwise the foot's long axis stays along x_p); then it is slid
