@@ -141,7 +141,7 @@ TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 in
                               "the inversion/eversion (STJ) arc could not be fitted");
     return out;
   }
-  if (options.neutral_index >= inversion_eversion.cols()) {
+  if (options.neutral_index < -1 || options.neutral_index >= inversion_eversion.cols()) {
     out.summary = fit_failure(FitStatus::numerical_failure, "neutral_index is out of range");
     return out;
   }
@@ -164,6 +164,12 @@ TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 in
   out.angle = chain.common_normal.angle;
   out.distance = chain.common_normal.distance;
   out.base = chain.base;
+  if (chain.common_normal.kind == LinePairKind::coincident) {
+    // One line twice: no common normal, no second joint.
+    out.summary = fit_failure(FitStatus::degenerate_input,
+                              "the two arcs give the same axis (the same arc twice?): no 2R chain");
+    return out;
+  }
   out.dh = chain.dh;
 
   // Linearised propagation: G (10×12) by central differences, Σ = diag(Σ_uaj, Σ_stj).
@@ -187,13 +193,30 @@ TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 in
     out.distance_sd = sd[1];
     out.dh_sd[0] = {sd[2], sd[3], sd[4], sd[5]};
     out.dh_sd[1] = {sd[6], sd[7], sd[8], sd[9]};
+    if (chain.common_normal.kind == LinePairKind::parallel) {
+      // θ₀ and d₀ are fixed by convention (lines.hpp), not by the data: no uncertainty.
+      out.dh_sd[0].theta = kNaN;
+      out.dh_sd[0].d = kNaN;
+    }
   } else {
     for (auto& row : out.dh_sd) row = {kNaN, kNaN, kNaN, kNaN};
   }
   const bool both_ok = out.uaj.fit.summary.ok() && out.stj.fit.summary.ok();
+  const bool uncertain = !cov.allFinite();
+  const bool too_few = dorsi_plantarflexion.cols() <= 3 || inversion_eversion.cols() <= 3;
+  const bool parallel = chain.common_normal.kind == LinePairKind::parallel;
   out.summary =
-      both_ok ? fit_success("both axes identified", 0, kNaN)
-              : fit_success("an arc fit did not converge", 0, kNaN, FitStatus::max_iterations);
+      !both_ok   ? fit_success("an arc fit did not converge", 0, kNaN, FitStatus::max_iterations)
+      : parallel ? fit_success("both axes identified; they are parallel, so theta and d of the "
+                               "UAJ->STJ row are a convention (d = 0), without uncertainty",
+                               0, kNaN)
+      : too_few  ? fit_success("both axes identified, without uncertainties: an arc of 3 points "
+                               "leaves no residual to estimate the noise from",
+                               0, kNaN)
+      : uncertain ? fit_success("both axes identified, without uncertainties: a circle's "
+                                "Jacobian is rank deficient",
+                                0, kNaN)
+                  : fit_success("both axes identified", 0, kNaN);
   return out;
 }
 

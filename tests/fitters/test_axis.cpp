@@ -171,6 +171,53 @@ TEST(IdentifyTwoAxes, FailedArcIsReported) {
   EXPECT_EQ(identify_two_axes(line, ie).summary.status, FitStatus::degenerate_input);
 }
 
+TEST(IdentifyTwoAxes, TheSameArcTwiceIsDegenerate) {
+  const Chain2R c = ankle_like_chain();
+  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 30);
+  const TwoAxisIdentification id = identify_two_axes(dp, dp);
+  EXPECT_EQ(id.summary.status, FitStatus::degenerate_input);
+  EXPECT_NE(std::string(id.summary.message).find("same axis"), std::string::npos);
+  EXPECT_EQ(id.common_normal.kind, LinePairKind::coincident);
+  for (const DhParameters& row : id.dh) EXPECT_TRUE(std::isnan(row.theta) && std::isnan(row.a));
+  EXPECT_TRUE(std::isnan(id.angle_sd));
+}
+
+TEST(IdentifyTwoAxes, ParallelAxesSayTheirFirstRowIsAConvention) {
+  Chain2R c = ankle_like_chain();
+  c.row0.alpha = 0.0;
+  c = canonical(c);
+  const TwoAxisIdentification id =
+      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+  EXPECT_NE(std::string(id.summary.message).find("parallel"), std::string::npos);
+  EXPECT_TRUE(std::isnan(id.dh_sd[0].theta));
+  EXPECT_TRUE(std::isnan(id.dh_sd[0].d));
+}
+
+TEST(IdentifyTwoAxes, ThreePointArcsSayThereIsNoUncertainty) {
+  const Chain2R c = ankle_like_chain();
+  const TwoAxisIdentification id =
+      identify_two_axes(c.arc(true, -0.5, 0.5, 3), c.arc(false, -0.4, 0.4, 20));
+  EXPECT_EQ(id.summary.status, FitStatus::ok);
+  EXPECT_NE(std::string(id.summary.message).find("3 points"), std::string::npos);
+  EXPECT_TRUE(std::isnan(id.angle_sd));
+  EXPECT_TRUE(std::isfinite(id.angle));
+}
+
+TEST(IdentifyTwoAxes, AFailedFitLeavesTheDhRowsNaNAndABadNeutralIndexFails) {
+  const Chain2R c = ankle_like_chain();
+  Eigen::Matrix3Xd line(3, 5);
+  for (int i = 0; i < 5; ++i) line.col(i) = Eigen::Vector3d(1, 2, 3) * i;
+  const TwoAxisIdentification failed = identify_two_axes(line, c.arc(false, -0.3, 0.3, 10));
+  for (const DhParameters& row : failed.dh) {
+    EXPECT_TRUE(std::isnan(row.theta) && std::isnan(row.d) && std::isnan(row.a) &&
+                std::isnan(row.alpha));
+  }
+  const TwoAxisIdentification bad_index = identify_two_axes(
+      c.arc(true, -0.5, 0.5, 20), c.arc(false, -0.3, 0.3, 10), {.neutral_index = -5});
+  EXPECT_EQ(bad_index.summary.status, FitStatus::numerical_failure);
+  EXPECT_FALSE(bad_index.summary.output_written);
+}
+
 // The linearised standard deviations match the spread over seeded noisy repetitions. 400 trials
 // estimate an SD to ±3.5% (1σ, √(1/2N)); the linearisation is accurate to O(σ/R) ≈ 1e-3 here;
 // a ±20% band is a >5σ check that still catches a wrong factor (e.g. √2, or σ² for σ).

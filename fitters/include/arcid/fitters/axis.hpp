@@ -43,7 +43,8 @@ struct AxisEstimate {
 struct TwoAxisOptions {
   const PlaneMethod* plane = nullptr;     // nullptr: "svd"
   const Circle3Method* circle = nullptr;  // nullptr: "geometric3d" (the ML reference)
-  // Index into the inversion/eversion points of the neutral pose (both joints at zero). −1: the
+  // Index into the inversion/eversion points of the neutral pose (both joints at zero), in
+  // [−1, number of ie points). −1: the
   // ie point closest (orthogonal distance) to the fitted UAJ circle, i.e. where the two arcs meet,
   // since both arcs pass through the neutral pose in the ankle protocol (KINEMATICS.md §4.1).
   int neutral_index = -1;
@@ -72,8 +73,16 @@ struct TwoAxisOptions {
 // base · A₀(θ₀ + q_dp) · A₁(θ₁ + q_ie) (kinematics::dh_standard) for joint angles measured from
 // neutral with the axis signs of axis_from_circle. Only relative quantities (a, α of row 0, and
 // row 1) compare with an anatomical model; base is the digitizer frame.
+// The D-H row of an identification that did not produce one.
+inline constexpr DhParameters kUnknownDh{kNaN, kNaN, kNaN, kNaN};
+
+// summary: ok when both arc fits are ok (its message says when the axes are parallel, so that
+// θ₀, d₀ are a convention without uncertainty, and when an arc has too few points for any
+// uncertainty); otherwise the first failing fit's status, or degenerate_input when both arcs
+// give the same line (the same arc twice): no 2R chain, the D-H rows are NaN (the axes, angle
+// and distance are kept); numerical_failure for a neutral_index out of range.
 struct TwoAxisIdentification {
-  FitSummary summary;  // ok when both arc fits are ok; otherwise the first failing fit's status
+  FitSummary summary;
   AxisEstimate uaj;    // from the dorsi/plantarflexion arc (STJ fixed)
   AxisEstimate stj;    // from the inversion/eversion arc (UAJ fixed)
   CommonNormal common_normal;  // UAJ → STJ (feet, kind, distance, angle)
@@ -83,8 +92,8 @@ struct TwoAxisIdentification {
   double distance_sd = kNaN;
   Eigen::Vector3d neutral_marker{kNaN, kNaN, kNaN};
   DhFrame base;
-  std::array<DhParameters, 2> dh{};
-  std::array<DhParameters, 2> dh_sd{};  // 1-σ of each entry (same units)
+  std::array<DhParameters, 2> dh{kUnknownDh, kUnknownDh};
+  std::array<DhParameters, 2> dh_sd{kUnknownDh, kUnknownDh};  // 1-σ of each entry (same units)
 };
 
 // Uncertainties: the two fits are independent, so the 12×12 parameter covariance is block
