@@ -4,10 +4,11 @@ set(DATA ${PROJECT_SOURCE_DIR}/data)
 set(FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
 function(arcid_cli_test name)
-  cmake_parse_arguments(C "" "EXIT;STDOUT;STDERR;STDIN" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "TTY" "EXIT;STDOUT;STDERR;STDIN;REJECT;NO_GLOB" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=$<TARGET_FILE:arcid> "-DARGS=${C_ARGS}" -DEXPECT_EXIT=${C_EXIT}
     "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DSTDIN=${C_STDIN}"
+    "-DREJECT=${C_REJECT}" "-DNO_GLOB=${C_NO_GLOB}" -DTTY=${C_TTY}
     -P ${CLI_CHECK})
 endfunction()
 
@@ -23,11 +24,15 @@ arcid_cli_test(fit2d_collinear_status
   EXIT 1 STDOUT "\"status\": \"degenerate_input\"")
 arcid_cli_test(fit2d_too_few ARGS fit2d --method hyper --input ${FIXTURES}/two_points.csv
   EXIT 1 STDOUT "too_few_points")
+arcid_cli_test(fit2d_header_only ARGS fit2d --method hyper --input ${FIXTURES}/header_only.csv
+  EXIT 2 STDERR "header_only\\.csv: no data rows \\(a header only\\)")
+arcid_cli_test(fit2d_empty_stdin ARGS fit2d --method hyper STDIN ${FIXTURES}/empty.csv
+  EXIT 2 STDERR "<stdin>: no data rows")
 arcid_cli_test(fit2d_malformed_line
   ARGS fit2d --method hyper --input ${FIXTURES}/malformed.csv
   EXIT 2 STDERR "malformed\\.csv:4:")
 arcid_cli_test(fit2d_missing_file ARGS fit2d --method hyper --input /nonexistent.csv
-  EXIT 2 STDERR "cannot open")
+  EXIT 2 STDERR "cannot open \\(no such file\\)" REJECT ":0:")
 arcid_cli_test(fit2d_unknown_method ARGS fit2d --method nope --input ${FIXTURES}/exact_circle.csv
   EXIT 2 STDERR "unknown 2D method")
 arcid_cli_test(bad_usage ARGS fit2d EXIT 2 STDERR "method")
@@ -58,7 +63,7 @@ arcid_cli_test(robot_tune_missing_file ARGS robot tune --axes /nonexistent.json
 arcid_cli_test(robot_tune_no_axes ARGS robot tune --axes ${FIXTURES}/exact_circle.csv
   EXIT 2 STDERR "not valid JSON")
 arcid_cli_test(robot_trajectory_csv ARGS robot trajectory --duration 0.5 EXIT 0
-  STDOUT "^t_s,theta_dp_deg,theta_ie_deg,omega_rad_s,L1_m,L2_m,Ldot1_mps,Ldot2_mps,tau1_N,tau2_N,det_jq_m2\n0,-5,0,")
+  STDOUT "^time_s,theta_dp_deg,theta_ie_deg,omega_rad_s,leg1_m,leg2_m,leg1_velocity_mps,leg2_velocity_mps,force1_N,force2_N,det_jq_m2\n0,-5,0,")
 arcid_cli_test(robot_trajectory_too_fast ARGS robot trajectory --dp-frequency 3 --json EXIT 1
   STDERR "\"status\": \"too_fast\"")
 arcid_cli_test(robot_tune_sole_landmarks
@@ -111,3 +116,82 @@ arcid_cli_test(identify_missing_option ARGS identify --dp ${FIXTURES}/ankle_dp.c
 arcid_cli_test(identify_bad_neutral
   ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index 99
   EXIT 2 STDERR "neutral-index")
+
+# Every input checked: numeric options, frames, exit codes and messages, progress, point files.
+set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${WORK}/existing_dir)
+add_test(NAME cli.identify_to_robot_tune COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:arcid>
+  -DFIXTURES=${FIXTURES} -DWORK=${WORK} -P ${CMAKE_CURRENT_SOURCE_DIR}/identify_to_tune.cmake)
+arcid_cli_test(robot_tune_identify_output_needs_frame
+  ARGS robot tune --axes ${FIXTURES}/identified_digitizer_axes.json EXIT 2
+  STDERR "digitizer.s frame, not the sole frame.*sole_T_input.*heel.*--frame FILE")
+arcid_cli_test(robot_tune_bad_frame
+  ARGS robot tune --axes ${FIXTURES}/identified_digitizer_axes.json --frame ${FIXTURES}/exact_circle.csv
+  EXIT 2 STDERR "exact_circle\\.csv: not valid JSON")
+arcid_cli_test(robot_tune_missing_axes_says_why ARGS robot tune --axes ${FIXTURES}
+  EXIT 2 STDERR "cannot open .*fixtures \\(is a directory\\)")
+arcid_cli_test(identify_same_arc_twice
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_dp.csv
+  EXIT 1 STDOUT "status +degenerate_input \\(the two arcs give the same axis")
+arcid_cli_test(identify_three_point_arc
+  ARGS identify --dp ${FIXTURES}/three_points3.csv --ie ${FIXTURES}/ankle_ie.csv
+  EXIT 0 STDOUT "status +ok \\(both axes identified, without uncertainties: an arc of 3 points")
+arcid_cli_test(identify_failed_fit_dh_nan
+  ARGS identify --dp ${FIXTURES}/collinear3.csv --ie ${FIXTURES}/ankle_ie.csv
+  EXIT 1 STDOUT "D-H UAJ->STJ  theta -?nan")
+arcid_cli_test(identify_negative_neutral
+  ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index -5
+  EXIT 2 STDERR "--neutral-index: '-5' is not an integer in \\[-1, ")
+arcid_cli_test(identify_empty_input_name ARGS identify --dp "" --ie ${FIXTURES}/ankle_ie.csv
+  EXIT 2 STDERR "--dp: empty name")
+arcid_cli_test(fit2d_empty_input_name ARGS fit2d --method hyper --input "" EXIT 2
+  STDERR "--input: empty name")
+arcid_cli_test(fit2d_terminal_prints_usage ARGS fit2d --method hyper TTY EXIT 2
+  STDOUT "standard input is a terminal.*Usage:.*--input")
+arcid_cli_test(fit3d_columns_units_tab
+  ARGS fit3d --input ${FIXTURES}/patient_dp.tsv --columns 2,3,4 --units mm --json EXIT 0
+  STDOUT "\"status\": \"ok\".*\"length_unit\": \"mm\"")
+arcid_cli_test(fit2d_columns_by_name_semicolon
+  ARGS fit2d --method hyper --input ${FIXTURES}/marker_export.csv --columns u,v --units in
+  EXIT 0 STDOUT "radius +(2|1\\.9999999)[^\n]*\nunit +in")
+arcid_cli_test(fit2d_unknown_column
+  ARGS fit2d --method hyper --input ${FIXTURES}/marker_export.csv --columns u,q
+  EXIT 2 STDERR "no column 'q' in the header \\(t, u, v\\)")
+arcid_cli_test(robot_design_tiny_step ARGS robot design --step-deg 1e-6 EXIT 2
+  STDERR "--step-deg: '1e-6' is not a finite number in \\[0\\.05, 10\\]")
+arcid_cli_test(robot_design_nan_step ARGS robot design --step-deg nan EXIT 2 STDERR "--step-deg")
+arcid_cli_test(robot_design_zero_step ARGS robot design --step-deg 0 EXIT 2 STDERR "--step-deg")
+arcid_cli_test(robot_design_negative_torque ARGS robot design --torque -5 EXIT 2
+  STDERR "--torque: '-5' is not a finite number in \\(0, ")
+arcid_cli_test(robot_design_findings_from_seed_values ARGS robot design --step-deg 2 EXIT 0
+  STDOUT "reproduces the seed's 675 N and 2.1 m/s")
+arcid_cli_test(robot_trajectory_no_unused_options ARGS robot trajectory --step-deg 2 EXIT 2
+  STDERR "step-deg")
+arcid_cli_test(robot_trajectory_help ARGS robot trajectory --help EXIT 0
+  STDOUT "--rate" REJECT "--torque|--step-deg")
+arcid_cli_test(robot_trajectory_rate_zero ARGS robot trajectory --rate 0 EXIT 2 STDERR "--rate")
+arcid_cli_test(robot_trajectory_too_many_samples
+  ARGS robot trajectory --rate 1e6 --duration 100 EXIT 2 STDERR "invalid exercise")
+arcid_cli_test(robot_trajectory_out_directory
+  ARGS robot trajectory --duration 0.5 --out ${WORK}/existing_dir EXIT 2
+  STDERR "existing_dir: is a directory" NO_GLOB "${WORK}/existing_dir.tmp*")
+arcid_cli_test(run_zero_trials ARGS run fitter-comparison --trials 0 EXIT 2
+  STDERR "--trials: '0' is not an integer in \\[1, 1000000000\\]")
+arcid_cli_test(run_negative_trials ARGS run fitter-comparison --trials -5 EXIT 2 STDERR "--trials")
+arcid_cli_test(run_negative_threads ARGS run fitter-comparison --threads -3 EXIT 2
+  STDERR "--threads: '-3' is not an integer in \\[1, 1024\\]")
+arcid_cli_test(run_negative_seed ARGS run fitter-comparison --seed -1 EXIT 2
+  STDERR "--seed: '-1' is not an integer in \\[0, 18446744073709551615\\]")
+arcid_cli_test(run_without_name ARGS run EXIT 2
+  STDERR "name an experiment.*fitter-comparison.*robot-design")
+arcid_cli_test(version ARGS --version EXIT 0 STDOUT "^arcid [0-9]+\\.[0-9]+\\.[0-9]+ \\(revision [^ ]+")
+arcid_cli_test(list_columns_apart ARGS list EXIT 0 STDOUT "chernov-lesort +geometric"
+  REJECT "chernov-lesortgeometric")
+arcid_cli_test(report_no_experiment_output ARGS report --in ${WORK}/no_such_folder EXIT 2
+  STDERR "no_such_folder is not a folder: expected a folder holding one folder per experiment"
+  NO_GLOB "${WORK}/no_such_folder")
+arcid_cli_test(report_single_run_folder ARGS report --in ${PROJECT_SOURCE_DIR}/tests/reports/fixture/robot-design
+  --out ${WORK}/single_report EXIT 2 STDERR "one experiment's output folder"
+  NO_GLOB "${WORK}/single_report")
+arcid_cli_test(report_empty_folder ARGS report --in ${WORK}/existing_dir EXIT 2
+  STDERR "holds no experiment output" NO_GLOB "${WORK}/existing_dir/report")
