@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 
 #include "arcid/kinematics/ankle_workspace.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 namespace arcid::cli {
 namespace {
@@ -82,11 +82,9 @@ void add_ankle_command(CLI::App& app, int& exit_code) {
   workspace
       ->add_option("--uncertainty-sd", args.uncertainty_sd,
                    "Table 3: half-width of the axis-angle box in Isman & Inman SDs")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(number_in(0.0, 10.0));
   workspace->callback([&exit_code] {
-    if (!(args.uncertainty_sd >= 0.0)) {
-      throw std::invalid_argument("--uncertainty-sd must be >= 0");
-    }
     WorkspaceOptions options;
     options.uncertainty = AnkleUncertainty::isman_inman(args.uncertainty_sd);
     const AnkleWorkspace computed =

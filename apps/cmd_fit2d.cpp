@@ -6,8 +6,8 @@
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
 #include "arcid/fitters/registry.hpp"
-#include "commands.hpp"
 #include "arcid/interchange/json_codec.hpp"
+#include "commands.hpp"
 #include "method_args.hpp"
 #include "option_checks.hpp"
 #include "point_input.hpp"
@@ -41,11 +41,14 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
     const double rms_residual =
         fit.summary.output_written ? rms(circle_residuals(points, fit.circle)) : kNaN;
     if (args.json) {
-      const nlohmann::ordered_json out = {
-          {"method", method->name},         {"status", to_string(fit.summary.status)},
-          {"message", fit.summary.message}, {"center", interchange::to_json_array(fit.circle.center)},
-          {"radius", fit.circle.radius},    {"iterations", fit.summary.iterations},
-          {"rms_residual", rms_residual},   {"length_unit", length_unit_name(args.points)}};
+      const nlohmann::ordered_json out = {{"method", method->name},
+                                          {"status", to_string(fit.summary.status)},
+                                          {"message", fit.summary.message},
+                                          {"center", interchange::to_json_array(fit.circle.center)},
+                                          {"radius", fit.circle.radius},
+                                          {"iterations", fit.summary.iterations},
+                                          {"rms_residual", rms_residual},
+                                          {"length_unit", length_unit_name(args.points)}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);
@@ -53,8 +56,8 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
                 << to_string(fit.summary.status) << " (" << fit.summary.message << ")\n"
                 << "center      " << fit.circle.center.x() << ", " << fit.circle.center.y()
                 << "\nradius      " << fit.circle.radius << "\nunit        "
-                << length_unit_name(args.points) << "\niterations  "
-                << fit.summary.iterations << "\nrms resid.  " << rms_residual << '\n';
+                << length_unit_name(args.points) << "\niterations  " << fit.summary.iterations
+                << "\nrms resid.  " << rms_residual << '\n';
     }
     exit_code = fit.summary.ok() ? 0 : 1;
   });

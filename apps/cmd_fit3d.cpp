@@ -9,8 +9,8 @@
 #include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/registry.hpp"
-#include "commands.hpp"
 #include "arcid/interchange/json_codec.hpp"
+#include "commands.hpp"
 #include "method_args.hpp"
 #include "option_checks.hpp"
 #include "point_input.hpp"
@@ -63,7 +63,9 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
           {"circle_method", circle->name},
           {"status", to_string(fit.summary.status)},
           {"message", fit.summary.message},
-          {"plane", {{"normal", interchange::to_json_array(fit.plane.normal)}, {"offset", fit.plane.offset}}},
+          {"plane",
+           {{"normal", interchange::to_json_array(fit.plane.normal)},
+            {"offset", fit.plane.offset}}},
           {"circle",
            {{"center", interchange::to_json_array(fit.circle.center)},
             {"normal", interchange::to_json_array(fit.circle.normal)},
@@ -72,9 +74,12 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
           {"iterations", fit.summary.iterations},
           {"rms_residual", rms_residual},
           {"length_unit", length_unit_name(args.points)},
-          {"observability", interchange::observability_to_json(circle_obs, interchange::kCircle3JacobianName)},
-          {"plane_observability", interchange::observability_to_json(plane_obs, interchange::kPlaneJacobianName)},
-          {"center_observability", interchange::observability_to_json(center_obs, interchange::kCenterJacobianName)}};
+          {"observability",
+           interchange::observability_to_json(circle_obs, interchange::kCircle3JacobianName)},
+          {"plane_observability",
+           interchange::observability_to_json(plane_obs, interchange::kPlaneJacobianName)},
+          {"center_observability",
+           interchange::observability_to_json(center_obs, interchange::kCenterJacobianName)}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);
@@ -89,12 +94,12 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
                 << fit.summary.message << ")\nplane normal   " << v(fit.plane.normal)
                 << "\nplane offset   " << fit.plane.offset << "\ncentre         "
                 << v(fit.circle.center) << "\nradius         " << fit.circle.radius
-                << "\nunit           " << length_unit_name(args.points)
-                << "\naxis direction " << v(axis.direction) << "\niterations     "
-                << fit.summary.iterations << "\nrms residual   " << rms_residual
-                << "\nobservability  rank " << circle_obs.rank << " of 6, O4 " << circle_obs.o4
-                << ", condition " << circle_obs.condition_number << " (plane step rank "
-                << plane_obs.rank << " of 4: the scale gauge)\n";
+                << "\nunit           " << length_unit_name(args.points) << "\naxis direction "
+                << v(axis.direction) << "\niterations     " << fit.summary.iterations
+                << "\nrms residual   " << rms_residual << "\nobservability  rank "
+                << circle_obs.rank << " of 6, O4 " << circle_obs.o4 << ", condition "
+                << circle_obs.condition_number << " (plane step rank " << plane_obs.rank
+                << " of 4: the scale gauge)\n";
     }
     exit_code = fit.summary.ok() ? 0 : 1;
   });

@@ -29,8 +29,8 @@ inline CLI::Validator number_in(double lo, double hi, bool open_low = false) {
         } catch (const std::exception&) {
           used = 0;
         }
-        const bool inside = used == value.size() && std::isfinite(v) &&
-                            (open_low ? v > lo : v >= lo) && v <= hi;
+        const bool inside =
+            used == value.size() && std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
         return inside ? std::string() : "'" + value + "' is not a finite number in " + text;
       },
       "number in " + text);

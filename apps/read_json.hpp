@@ -13,7 +13,8 @@ namespace arcid::cli {
 
 inline nlohmann::ordered_json read_json_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open " + path + " (" + open_failure_reason(path) + ")");
+  if (!in)
+    throw std::invalid_argument("cannot open " + path + " (" + open_failure_reason(path) + ")");
   try {
     return nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {

@@ -456,9 +456,9 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
                                           {"load_average_after", load_average()}};
   exp::write_manifest(
       dir,
-      exp::ManifestHeader{"benchmarks",
-                          "new: speed of every fitter against the one-pass moments kernel (issue 7)",
-                          2026, 1, 1},
+      exp::ManifestHeader{
+          "benchmarks", "new: speed of every fitter against the one-pass moments kernel (issue 7)",
+          2026, 1, 1},
       details, {"summary.csv", "mc.csv", "iterations.csv"}, wall_s);
 }
 

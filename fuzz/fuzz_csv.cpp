@@ -1,7 +1,7 @@
 // libFuzzer target: the CSV point reader on arbitrary bytes. The first byte picks 2D or 3D.
-// Properties: it either throws CsvError with a line number inside the input (0: the whole input), or returns a
-// matrix with the requested number of rows. Any other exception, a crash or a sanitizer report
-// is a bug.
+// Properties: it either throws CsvError with a line number inside the input (0: the whole
+// input), or returns a matrix with the requested number of rows. Any other exception, a crash
+// or a sanitizer report is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>

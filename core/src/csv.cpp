@@ -69,9 +69,8 @@ std::vector<std::size_t> resolve_columns(const PointCsvOptions& options,
                                          const std::string& source, int line) {
   std::vector<std::size_t> index;
   for (const std::string& c : options.columns) {
-    const bool number = !c.empty() && std::all_of(c.begin(), c.end(), [](char ch) {
-      return ch >= '0' && ch <= '9';
-    });
+    const bool number = !c.empty() && std::all_of(c.begin(), c.end(),
+                                                  [](char ch) { return ch >= '0' && ch <= '9'; });
     if (number) {
       const std::size_t n = std::stoul(c);
       if (n == 0) throw CsvError(source, line, "column numbers start at 1, got 0");
@@ -197,7 +196,8 @@ Eigen::MatrixXd read_points_csv(std::istream& in, int dims, const std::string& s
   }
   if (in.bad()) throw CsvError(source_name, line_number, "read error");
   if (values.empty()) {
-    throw CsvError(source_name, 0, header.empty() ? "no data rows" : "no data rows (a header only)");
+    throw CsvError(source_name, 0,
+                   header.empty() ? "no data rows" : "no data rows (a header only)");
   }
   const auto n = static_cast<Eigen::Index>(values.size()) / dims;
   return Eigen::Map<const Eigen::MatrixXd>(values.data(), dims, n);

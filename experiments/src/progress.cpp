@@ -17,8 +17,8 @@ void EtaEstimator::update(double elapsed, std::int64_t done) {
   now_ = elapsed;
   if (done <= done_) return;
   const double dt = elapsed - last_completion_;
-  const double rate = dt > 0.0 ? static_cast<double>(done - done_) / dt
-                               : std::numeric_limits<double>::infinity();
+  const double rate =
+      dt > 0.0 ? static_cast<double>(done - done_) / dt : std::numeric_limits<double>::infinity();
   if (rate_ == 0.0 || !std::isfinite(rate_)) {
     rate_ = rate;
   } else if (std::isfinite(rate)) {
@@ -50,8 +50,8 @@ std::string progress_line(const std::string& label, double fraction, double seco
   } else {
     const long long s = std::llround(std::min(seconds_left, 359999.0));
     if (s >= 3600) {
-      std::snprintf(tail, sizeof tail, "] %3d%%  ETA %lldh%02lldm", static_cast<int>(100 * fraction),
-                    s / 3600, s % 3600 / 60);
+      std::snprintf(tail, sizeof tail, "] %3d%%  ETA %lldh%02lldm",
+                    static_cast<int>(100 * fraction), s / 3600, s % 3600 / 60);
     } else {
       std::snprintf(tail, sizeof tail, "] %3d%%  ETA %lldm%02llds",
                     static_cast<int>(100 * fraction), s / 60, s % 60);
@@ -64,9 +64,9 @@ std::string progress_line(const std::string& label, double fraction, double seco
   std::string name = label;
   const int bar_wanted = 10;
   if (static_cast<int>(name.size()) + fixed + bar_wanted > room) {
-    name.resize(static_cast<std::size_t>(
-        std::clamp(room - fixed - bar_wanted, std::min<int>(8, static_cast<int>(name.size())),
-                   static_cast<int>(name.size()))));
+    name.resize(static_cast<std::size_t>(std::clamp(room - fixed - bar_wanted,
+                                                    std::min<int>(8, static_cast<int>(name.size())),
+                                                    static_cast<int>(name.size()))));
   }
   const int bar = std::clamp(room - fixed - static_cast<int>(name.size()), 0, 50);
   const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * bar);

@@ -205,18 +205,21 @@ TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 in
   const bool uncertain = !cov.allFinite();
   const bool too_few = dorsi_plantarflexion.cols() <= 3 || inversion_eversion.cols() <= 3;
   const bool parallel = chain.common_normal.kind == LinePairKind::parallel;
-  out.summary =
-      !both_ok   ? fit_success("an arc fit did not converge", 0, kNaN, FitStatus::max_iterations)
-      : parallel ? fit_success("both axes identified; they are parallel, so theta and d of the "
-                               "UAJ->STJ row are a convention (d = 0), without uncertainty",
-                               0, kNaN)
-      : too_few  ? fit_success("both axes identified, without uncertainties: an arc of 3 points "
-                               "leaves no residual to estimate the noise from",
-                               0, kNaN)
-      : uncertain ? fit_success("both axes identified, without uncertainties: a circle's "
-                                "Jacobian is rank deficient",
+  out.summary = !both_ok
+                    ? fit_success("an arc fit did not converge", 0, kNaN, FitStatus::max_iterations)
+                : parallel ? fit_success(
+                                 "both axes identified; they are parallel, so theta and d of the "
+                                 "UAJ->STJ row are a convention (d = 0), without uncertainty",
+                                 0, kNaN)
+                : too_few ? fit_success(
+                                "both axes identified, without uncertainties: an arc of 3 points "
+                                "leaves no residual to estimate the noise from",
                                 0, kNaN)
-                  : fit_success("both axes identified", 0, kNaN);
+                : uncertain ? fit_success(
+                                  "both axes identified, without uncertainties: a circle's "
+                                  "Jacobian is rank deficient",
+                                  0, kNaN)
+                            : fit_success("both axes identified", 0, kNaN);
   return out;
 }
 

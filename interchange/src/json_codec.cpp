@@ -189,8 +189,8 @@ TwoAxisIdentification identification_from_json(const Json& j) {
   const std::string where = "identification";
   TwoAxisIdentification id;
   const Json& status = field(j, "status", where);
-  const auto parsed = status.is_string() ? fit_status_from_string(status.get<std::string>())
-                                         : std::nullopt;
+  const auto parsed =
+      status.is_string() ? fit_status_from_string(status.get<std::string>()) : std::nullopt;
   if (!parsed) throw std::invalid_argument(where + ".status is not a fit status");
   id.summary.status = *parsed;
   id.summary.output_written = *parsed == FitStatus::ok || *parsed == FitStatus::max_iterations;
@@ -245,8 +245,8 @@ MeasuredPatientAxes patient_axes_from_json(const Json& j, LengthUnit default_uni
   const auto unit_of = [&j](const char* key) -> std::optional<LengthUnit> {
     if (!j.contains(key)) return std::nullopt;
     const Json& u = j.at(key);
-    const auto parsed = u.is_string() ? length_unit_from_string(u.get<std::string>())
-                                      : std::nullopt;
+    const auto parsed =
+        u.is_string() ? length_unit_from_string(u.get<std::string>()) : std::nullopt;
     // identify writes "length_unit": "input" when its files' unit is unknown.
     if (!parsed && !(std::string_view(key) == "length_unit" && u == "input")) {
       throw std::invalid_argument(std::string(key) + " must be \"mm\", \"m\" or \"in\"");
@@ -321,19 +321,18 @@ Json design_check_to_json(const DesignCheck& c, const RobotGeometry& g,
 
 Json tuning_to_json(const RobotTuning& t, const std::string& input, const RobotGeometry& g,
                     const PatientAxes& patient, const DesignCheckOptions& o) {
-  Json out = {
-      {"status", to_string(t.status)},
-      {"message", t.message},
-      {"input", input},
-      {"frame", "sole frame: origin on the sole, x forward, y left, z up (m)"},
-      {"patient_axes_sole",
-       {{"uaj", axis_to_json(patient.uaj)}, {"stj", axis_to_json(patient.stj)}}},
-      {"d1_m", t.d1},
-      {"d2_m", t.d2},
-      {"d1_exact_m", t.d1_exact},
-      {"d2_exact_m", t.d2_exact},
-      {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
-      {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
+  Json out = {{"status", to_string(t.status)},
+              {"message", t.message},
+              {"input", input},
+              {"frame", "sole frame: origin on the sole, x forward, y left, z up (m)"},
+              {"patient_axes_sole",
+               {{"uaj", axis_to_json(patient.uaj)}, {"stj", axis_to_json(patient.stj)}}},
+              {"d1_m", t.d1},
+              {"d2_m", t.d2},
+              {"d1_exact_m", t.d1_exact},
+              {"d2_exact_m", t.d2_exact},
+              {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
+              {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
   if (t.output_written()) {
     out["foot_rotation_deg"] = t.foot_rotation * kDegPerRad;
     out["foot_offset_m"] = to_json_array(t.foot_offset);

@@ -41,9 +41,8 @@ std::string seed_mode_finding(const DesignCheck& c, const DesignRequirements& r,
   s << std::setprecision(4);
   if (r.ankle_torque != seed_requirements.ankle_torque ||
       r.angular_velocity != seed_requirements.angular_velocity) {
-    s << "The requirements differ from the seed's " << seed_requirements.ankle_torque
-      << " N·m and " << seed_requirements.angular_velocity
-      << " rad/s, so its values are not comparable.";
+    s << "The requirements differ from the seed's " << seed_requirements.ankle_torque << " N·m and "
+      << seed_requirements.angular_velocity << " rad/s, so its values are not comparable.";
     return s.str();
   }
   if (c.settings.size() == 1) {

@@ -68,8 +68,8 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
     throw std::invalid_argument(in.string() + " is not a folder: " + kExpectedInput);
   }
   if (std::filesystem::exists(in / "manifest.json")) {
-    throw std::invalid_argument(in.string() + " is one experiment's output folder: " +
-                                kExpectedInput);
+    throw std::invalid_argument(in.string() +
+                                " is one experiment's output folder: " + kExpectedInput);
   }
   Document doc;
   ReportFiles files;

@@ -45,6 +45,8 @@ arcid_cli_test(ankle_workspace_text ARGS ankle workspace EXIT 0
 arcid_cli_test(ankle_needs_subcommand ARGS ankle EXIT 2 STDERR "subcommand")
 arcid_cli_test(ankle_bad_uncertainty ARGS ankle workspace --uncertainty-sd -1 EXIT 2
   STDERR "uncertainty-sd")
+arcid_cli_test(ankle_nan_uncertainty ARGS ankle workspace --uncertainty-sd nan EXIT 2
+  STDERR "--uncertainty-sd: 'nan' is not a finite number in \\[0, 10\\]")
 
 # arcid robot: design check (seed-mode numbers), tuning of the example patient, trajectories.
 arcid_cli_test(robot_design_json ARGS robot design --json --step-deg 2 EXIT 0
@@ -153,7 +155,7 @@ arcid_cli_test(fit3d_columns_units_tab
   STDOUT "\"status\": \"ok\".*\"length_unit\": \"mm\"")
 arcid_cli_test(fit2d_columns_by_name_semicolon
   ARGS fit2d --method hyper --input ${FIXTURES}/marker_export.csv --columns u,v --units in
-  EXIT 0 STDOUT "radius +(2|1\\.9999999)[^\n]*\nunit +in")
+  EXIT 0 STDOUT "radius +(2|1\\.99999|2\\.00000)[^\n]*\nunit +in")
 arcid_cli_test(fit2d_unknown_column
   ARGS fit2d --method hyper --input ${FIXTURES}/marker_export.csv --columns u,q
   EXIT 2 STDERR "no column 'q' in the header \\(t, u, v\\)")

@@ -74,8 +74,8 @@ TEST(Csv, EmptyOrHeaderOnlyInputIsAnErrorWithoutALineNumber) {
 }
 
 TEST(Csv, DetectsTabSemicolonAndSpaceDelimiters) {
-  for (const char* text : {"x\ty\tz\n1\t2\t3\n4\t5\t6\n", "x;y;z\n1;2;3\n4;5;6\n",
-                           "x  y z\n1 2   3\n 4\t5 6\n"}) {
+  for (const char* text :
+       {"x\ty\tz\n1\t2\t3\n4\t5\t6\n", "x;y;z\n1;2;3\n4;5;6\n", "x  y z\n1 2   3\n 4\t5 6\n"}) {
     const auto m = parse(text, 3);
     ASSERT_EQ(m.cols(), 2) << text;
     EXPECT_EQ(m(2, 0), 3.0) << text;
@@ -121,7 +121,8 @@ TEST(Csv, UnreadableFileSaysWhy) {
     }
     return std::string();
   };
-  EXPECT_EQ(message("/nonexistent/points.csv"), "/nonexistent/points.csv: cannot open (no such file)");
+  EXPECT_EQ(message("/nonexistent/points.csv"),
+            "/nonexistent/points.csv: cannot open (no such file)");
   EXPECT_EQ(message("/"), "/: cannot open (is a directory)");
 }
 

@@ -10,7 +10,7 @@ namespace {
 
 TEST(EtaEstimator, ConstantRateGivesTheExactTimeLeft) {
   EtaEstimator eta(100, 0);
-  EXPECT_TRUE(std::isnan(eta.seconds_left()));  // nothing completed yet
+  EXPECT_TRUE(std::isnan(eta.seconds_left()));           // nothing completed yet
   for (int k = 1; k <= 40; ++k) eta.update(0.5 * k, k);  // 2 units per second
   EXPECT_DOUBLE_EQ(eta.fraction(), 0.4);
   EXPECT_NEAR(eta.seconds_left(), 30.0, 1e-9);
@@ -24,7 +24,7 @@ TEST(EtaEstimator, FollowsAChangeOfUnitCost) {
   EtaEstimator eta(200, 0);
   double t = 0.0;
   int done = 0;
-  for (; done < 100;) eta.update(t += 0.5, ++done);   // 2 units/s for 50 s
+  for (; done < 100;) eta.update(t += 0.5, ++done);            // 2 units/s for 50 s
   for (int k = 0; k < 30; ++k) eta.update(t += 1.35, ++done);  // then 1/1.35 units/s
   const double truth = (200 - done) * 1.35;
   const double cumulative = (200 - done) * t / done;

@@ -22,7 +22,8 @@ struct Arcs {
 Arcs two_arcs() {
   const Eigen::Vector3d marker(60, 30, 20);
   const Eigen::Vector3d uaj_point(0, 0, 0), uaj_dir = Eigen::Vector3d(0.1, 1, 0).normalized();
-  const Eigen::Vector3d stj_point(10, 0, -30), stj_dir = Eigen::Vector3d(0.5, 0.2, 0.8).normalized();
+  const Eigen::Vector3d stj_point(10, 0, -30),
+      stj_dir = Eigen::Vector3d(0.5, 0.2, 0.8).normalized();
   Arcs a;
   for (int i = 0; i < 25; ++i) {
     const double q = -0.5 + i / 24.0;
@@ -38,7 +39,8 @@ TEST(JsonCodec, IdentificationReadsBackThroughText) {
   const Arcs a = two_arcs();
   const TwoAxisIdentification id = identify_two_axes(a.dp, a.ie);
   ASSERT_EQ(id.summary.status, FitStatus::ok);
-  const Json written = identification_to_json(id, {"svd", "geometric3d", a.dp, a.ie, LengthUnit::mm});
+  const Json written =
+      identification_to_json(id, {"svd", "geometric3d", a.dp, a.ie, LengthUnit::mm});
   EXPECT_EQ(written.at("length_unit"), "mm");
   const TwoAxisIdentification back = identification_from_json(Json::parse(written.dump(2)));
   EXPECT_EQ(back.summary.status, FitStatus::ok);

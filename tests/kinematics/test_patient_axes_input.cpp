@@ -43,7 +43,8 @@ TEST(PatientAxesInput, TheFrameIsRequiredUnlessTheInputIsTheSoleFrame) {
 TEST(PatientAxesInput, AppliesARigidTransformInTheInputUnit) {
   MeasuredPatientAxes m = measured();
   m.unit = LengthUnit::in;
-  Eigen::Isometry3d t = Eigen::Translation3d(1, -2, 3) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
+  Eigen::Isometry3d t =
+      Eigen::Translation3d(1, -2, 3) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
   m.sole_T_input = t.matrix();
   const PatientAxes p = patient_axes_in_sole_frame(m);
   EXPECT_TRUE(p.uaj.point.isApprox((t * m.axes.uaj.point) * 0.0254, 1e-15));

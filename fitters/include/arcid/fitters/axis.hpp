@@ -83,8 +83,8 @@ inline constexpr DhParameters kUnknownDh{kNaN, kNaN, kNaN, kNaN};
 // and distance are kept); numerical_failure for a neutral_index out of range.
 struct TwoAxisIdentification {
   FitSummary summary;
-  AxisEstimate uaj;    // from the dorsi/plantarflexion arc (STJ fixed)
-  AxisEstimate stj;    // from the inversion/eversion arc (UAJ fixed)
+  AxisEstimate uaj;            // from the dorsi/plantarflexion arc (STJ fixed)
+  AxisEstimate stj;            // from the inversion/eversion arc (UAJ fixed)
   CommonNormal common_normal;  // UAJ → STJ (feet, kind, distance, angle)
   double angle = kNaN;         // between the axis directions, [0, π] (rad)
   double angle_sd = kNaN;
