@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "arcid/core/csv.hpp"
 #include "arcid/fitters/axis.hpp"
@@ -27,8 +28,8 @@ std::string vector_text(const Eigen::Vector3d& x) {
   return os.str();
 }
 
-void print_identification(const TwoAxisIdentification& id, const std::string& plane,
-                          const std::string& circle, const std::string& unit) {
+void print_identification(const TwoAxisIdentification& id, std::string_view plane,
+                          std::string_view circle, const std::string& unit) {
   std::cout.precision(8);
   std::cout << "status    " << to_string(id.summary.status) << " (" << id.summary.message
             << ")\nmethods   plane " << plane << ", circle " << circle << "\nunit      " << unit
@@ -96,8 +97,8 @@ void add_identify_command(CLI::App& app, int& exit_code) {
     const TwoAxisIdentification id = identify_two_axes(
         dp, ie, {.plane = plane, .circle = circle, .neutral_index = args.neutral_index});
     if (args.json) {
-      const interchange::IdentificationInput input{plane->name, circle->name, dp, ie,
-                                                   length_unit(args.points)};
+      const interchange::IdentificationInput input{
+          std::string(plane->name), std::string(circle->name), dp, ie, length_unit(args.points)};
       std::cout << interchange::identification_to_json(id, input).dump(2) << '\n';
     } else {
       print_identification(id, plane->name, circle->name, length_unit_name(args.points));

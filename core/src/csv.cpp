@@ -97,8 +97,10 @@ Eigen::Matrix<double, Dims, Eigen::Dynamic> read_file(const std::string& path,
   if (path == "-") {
     m = read_points_csv(std::cin, Dims, "<stdin>", options);
   } else {
+    if (const std::string why = open_failure_reason(path); !why.empty()) {
+      throw CsvError(path, 0, "cannot open (" + why + ")");
+    }
     std::ifstream in(path);
-    if (!in) throw CsvError(path, 0, "cannot open (" + open_failure_reason(path) + ")");
     m = read_points_csv(in, Dims, path, options);
   }
   return m;

@@ -43,7 +43,7 @@ std::string open_failure_reason(const std::filesystem::path& path) {
   if (!fs::exists(s)) return "no such file";
   if (fs::is_directory(s)) return "is a directory";
   std::ifstream probe(path);
-  if (probe) return "unreadable";
+  if (probe) return {};
   return std::strerror(errno);
 }
 

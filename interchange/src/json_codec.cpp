@@ -1,6 +1,7 @@
 #include "arcid/interchange/json_codec.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -80,6 +81,22 @@ Json pose_to_json(const DesignPose& p) {
           {"theta_ie_deg", p.theta_ie_deg},
           {"d1_m", p.d1},
           {"d2_m", p.d2}};
+}
+
+DesignPose pose_from_json(const Json& j, const std::string& where) {
+  return {number_from(field(j, "theta_dp_deg", where), where),
+          number_from(field(j, "theta_ie_deg", where), where),
+          number_from(field(j, "d1_m", where), where), number_from(field(j, "d2_m", where), where)};
+}
+
+Interval interval_from(const Json& j, const std::string& where) {
+  const Eigen::VectorXd v = vector_from(j, where, 2);
+  return {v(0), v(1)};
+}
+
+bool bool_from(const Json& j, const std::string& where) {
+  if (!j.is_boolean()) throw std::invalid_argument(where + " must be true or false");
+  return j.get<bool>();
 }
 
 Json misalignment_to_json(const AxisMisalignment& m) {
@@ -317,6 +334,50 @@ Json design_check_to_json(const DesignCheck& c, const RobotGeometry& g,
         {"min_actuator_speed_mps", seed.min_actuator_speed}}},
       {"notes", design_findings(c, o.requirements)},
   };
+}
+
+DesignCheck design_check_from_json(const Json& j) {
+  const std::string w = "design";
+  DesignCheck c;
+  const Json& poses = field(field(j, "grid", w), "poses", "grid");
+  if (!poses.is_number_integer()) throw std::invalid_argument("grid.poses must be an integer");
+  c.poses = poses.get<int>();
+  c.leg_length = interval_from(field(j, "leg_length_m", w), "leg_length_m");
+  const Json& seed = field(j, "seed_mode", w);
+  c.seed_min_actuator_force = number_from(field(seed, "min_actuator_force_N", "seed_mode"), w);
+  c.seed_min_actuator_speed = number_from(field(seed, "min_actuator_speed_mps", "seed_mode"), w);
+  c.a_omega_max = number_from(field(seed, "a_omega_max_m", "seed_mode"), w);
+  c.at_a_omega_max = pose_from_json(field(seed, "at_a_omega_max", "seed_mode"), "at_a_omega_max");
+  c.a_omega_max_lowest = number_from(field(seed, "a_omega_max_lowest_m", "seed_mode"), w);
+  const Json& con = field(j, "constrained_mode", w);
+  const std::string cw = "constrained_mode";
+  // Written as null when infinite (singular inside the workspace).
+  c.singular_inside_workspace =
+      bool_from(field(con, "singular_inside_workspace", cw), cw + ".singular_inside_workspace");
+  c.constrained_min_actuator_force = number_from(field(con, "min_actuator_force_N", cw), cw);
+  if (std::isnan(c.constrained_min_actuator_force) && c.singular_inside_workspace) {
+    c.constrained_min_actuator_force = std::numeric_limits<double>::infinity();
+  }
+  c.constrained_min_actuator_speed = number_from(field(con, "min_actuator_speed_mps", cw), cw);
+  c.min_singular_value = number_from(field(con, "min_singular_value_m", cw), cw);
+  c.at_min_singular_value =
+      pose_from_json(field(con, "at_min_singular_value", cw), "at_min_singular_value");
+  c.grid_max_actuator_force = number_from(field(con, "grid_max_actuator_force_N", cw), cw);
+  c.neutral_actuator_force = number_from(field(con, "neutral_actuator_force_N", cw), cw);
+  const Json& settings = field(con, "settings", cw);
+  if (!settings.is_array()) throw std::invalid_argument("settings must be an array");
+  for (const Json& s : settings) {
+    SettingSingularity row;
+    row.d1 = number_from(field(s, "d1_m", "settings"), "settings");
+    row.d2 = number_from(field(s, "d2_m", "settings"), "settings");
+    row.sign_change = bool_from(field(s, "singular_inside_workspace", "settings"), "settings");
+    row.min_sigma = number_from(field(s, "min_singular_value_m", "settings"), "settings");
+    const Eigen::VectorXd crossings = vector_from(
+        field(s, "singular_theta_dp_deg_at_mid_theta_ie", "settings"), "settings crossings");
+    row.crossing_theta_dp_deg.assign(crossings.data(), crossings.data() + crossings.size());
+    c.settings.push_back(row);
+  }
+  return c;
 }
 
 Json tuning_to_json(const RobotTuning& t, const std::string& input, const RobotGeometry& g,

@@ -44,11 +44,10 @@ constexpr std::array kSections{
 };
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw std::runtime_error("cannot open " + path.string() + " (" + open_failure_reason(path) +
-                             ")");
+  if (const std::string why = open_failure_reason(path); !why.empty()) {
+    throw std::runtime_error("cannot open " + path.string() + " (" + why + ")");
   }
+  std::ifstream in(path);
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {

@@ -4,11 +4,11 @@ set(DATA ${PROJECT_SOURCE_DIR}/data)
 set(FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
 function(arcid_cli_test name)
-  cmake_parse_arguments(C "TTY" "EXIT;STDOUT;STDERR;STDIN;REJECT;NO_GLOB" "ARGS" ${ARGN})
+  cmake_parse_arguments(C "TTY;SHELL" "EXIT;STDOUT;STDERR;STDIN;REJECT;NO_GLOB" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
     -DPROGRAM=$<TARGET_FILE:arcid> "-DARGS=${C_ARGS}" -DEXPECT_EXIT=${C_EXIT}
     "-DEXPECT_STDOUT=${C_STDOUT}" "-DEXPECT_STDERR=${C_STDERR}" "-DSTDIN=${C_STDIN}"
-    "-DREJECT=${C_REJECT}" "-DNO_GLOB=${C_NO_GLOB}" -DTTY=${C_TTY}
+    "-DREJECT=${C_REJECT}" "-DNO_GLOB=${C_NO_GLOB}" -DTTY=${C_TTY} -DSHELL=${C_SHELL}
     -P ${CLI_CHECK})
 endfunction()
 
@@ -144,9 +144,9 @@ arcid_cli_test(identify_failed_fit_dh_nan
 arcid_cli_test(identify_negative_neutral
   ARGS identify --dp ${FIXTURES}/ankle_dp.csv --ie ${FIXTURES}/ankle_ie.csv --neutral-index -5
   EXIT 2 STDERR "--neutral-index: '-5' is not an integer in \\[-1, ")
-arcid_cli_test(identify_empty_input_name ARGS identify --dp "" --ie ${FIXTURES}/ankle_ie.csv
+arcid_cli_test(identify_empty_input_name ARGS identify --dp '' --ie ${FIXTURES}/ankle_ie.csv SHELL
   EXIT 2 STDERR "--dp: empty name")
-arcid_cli_test(fit2d_empty_input_name ARGS fit2d --method hyper --input "" EXIT 2
+arcid_cli_test(fit2d_empty_input_name ARGS fit2d --method hyper --input '' SHELL EXIT 2
   STDERR "--input: empty name")
 arcid_cli_test(fit2d_terminal_prints_usage ARGS fit2d --method hyper TTY EXIT 2
   STDOUT "standard input is a terminal.*Usage:.*--input")

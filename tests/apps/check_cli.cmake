@@ -3,7 +3,9 @@
 # expected exit code is 2 (DESIGN.md: nothing on stdout for bad usage or input).
 # Optional: REJECT, a regular expression neither stdout nor stderr may match; NO_GLOB, a glob
 # that must match no file afterwards (stray temporary files, a folder that must not be made);
-# TTY, run under a pseudo-terminal (script(1)): stdout and stderr both arrive as stdout.
+# TTY, run under a pseudo-terminal (script(1)): stdout and stderr both arrive as stdout;
+# SHELL, run through sh -c, so that an argument written '' is an empty argument (a CMake list
+# drops empty elements).
 set(input_args)
 if(STDIN)
   set(input_args INPUT_FILE ${STDIN})
@@ -11,6 +13,10 @@ endif()
 if(TTY)
   list(JOIN ARGS " " arg_text)
   execute_process(COMMAND script -qec "${PROGRAM} ${arg_text}" /dev/null
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+elseif(SHELL)
+  list(JOIN ARGS " " arg_text)
+  execute_process(COMMAND sh -c "${PROGRAM} ${arg_text}" ${input_args}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 else()
   execute_process(COMMAND ${PROGRAM} ${ARGS} ${input_args}

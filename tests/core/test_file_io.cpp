@@ -58,11 +58,15 @@ TEST(OpenFailureReason, SaysWhy) {
   EXPECT_EQ(open_failure_reason(dir / "missing.csv"), "no such file");
   EXPECT_EQ(open_failure_reason(dir), "is a directory");
   EXPECT_EQ(open_failure_reason(""), "empty file name");
+  std::ofstream(dir / "readable.csv") << "1,2\n";
+  EXPECT_EQ(open_failure_reason(dir / "readable.csv"), "");
   const fs::path locked = dir / "locked.csv";
   std::ofstream(locked) << "1,2\n";
   fs::permissions(locked, fs::perms::none);
   // root reads anything: the check applies only to an ordinary user.
-  if (!std::ifstream(locked)) EXPECT_EQ(open_failure_reason(locked), "Permission denied");
+  if (!std::ifstream(locked)) {
+    EXPECT_EQ(open_failure_reason(locked), "Permission denied");
+  }
   fs::remove_all(dir);
 }
 

@@ -119,6 +119,24 @@ TEST(JsonCodec, PatientAxesUnitsAndMalformedBlocks) {
   EXPECT_THROW(set_sole_frame_from_json(m, Json{{"heel", {0, 0, 0}}}), std::invalid_argument);
 }
 
+TEST(JsonCodec, DesignCheckReadsBack) {
+  DesignCheckOptions o;
+  o.step_deg = 5.0;
+  const RobotGeometry g = seed_robot_geometry();
+  const DesignCheck c = run_design_check(g, o);
+  const DesignCheck back =
+      design_check_from_json(Json::parse(design_check_to_json(c, g, o).dump()));
+  EXPECT_EQ(back.poses, c.poses);
+  EXPECT_EQ(back.leg_length.lo, c.leg_length.lo);
+  EXPECT_EQ(back.seed_min_actuator_force, c.seed_min_actuator_force);
+  EXPECT_EQ(back.at_a_omega_max.theta_dp_deg, c.at_a_omega_max.theta_dp_deg);
+  EXPECT_EQ(back.constrained_min_actuator_force, c.constrained_min_actuator_force);  // +inf
+  EXPECT_EQ(back.singular_inside_workspace, c.singular_inside_workspace);
+  ASSERT_EQ(back.settings.size(), c.settings.size());
+  EXPECT_EQ(back.settings[0].crossing_theta_dp_deg, c.settings[0].crossing_theta_dp_deg);
+  EXPECT_EQ(back.settings[2].min_sigma, c.settings[2].min_sigma);
+}
+
 TEST(JsonCodec, ObservabilityReadsBack) {
   Observability o;
   o.singular_values = Eigen::Vector3d(3.0, 2.0, 0.5);

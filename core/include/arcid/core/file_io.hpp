@@ -14,8 +14,9 @@ namespace arcid {
 // directory or cannot be written; the temporary file is removed on every failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view contents);
 
-// Why `path` cannot be opened for reading: "no such file", "is a directory", "permission
-// denied", ... (the system's message), for "cannot open PATH: REASON".
+// Empty when `path` is a file that can be opened for reading; otherwise why not: "no such
+// file", "is a directory" (which std::ifstream opens without complaint, then fails to read),
+// "Permission denied", ... (the system's message), for "cannot open PATH (REASON)".
 std::string open_failure_reason(const std::filesystem::path& path);
 
 }  // namespace arcid

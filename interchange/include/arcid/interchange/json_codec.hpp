@@ -77,6 +77,8 @@ void set_sole_frame_from_json(MeasuredPatientAxes& axes, const Json& frame);
 
 Json design_check_to_json(const DesignCheck& c, const RobotGeometry& g,
                           const DesignCheckOptions& o);
+// The results of a design-check block (the geometry, options and notes are not read back).
+DesignCheck design_check_from_json(const Json& j);
 // `input` says where the patient's axes came from.
 Json tuning_to_json(const RobotTuning& t, const std::string& input, const RobotGeometry& g,
                     const PatientAxes& patient, const DesignCheckOptions& o);
