@@ -12,9 +12,10 @@
 namespace arcid::cli {
 
 inline nlohmann::ordered_json read_json_file(const std::string& path) {
+  if (const std::string why = open_failure_reason(path); !why.empty()) {
+    throw std::invalid_argument("cannot open " + path + " (" + why + ")");
+  }
   std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument("cannot open " + path + " (" + open_failure_reason(path) + ")");
   try {
     return nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {

@@ -69,8 +69,9 @@ TEST(JsonCodec, AFailedIdentificationWritesNullsThatReadBackAsNaN) {
   const TwoAxisIdentification id = identify_two_axes(line, a.ie);
   const Json written = identification_to_json(id, {"svd", "geometric3d", line, a.ie, {}});
   EXPECT_EQ(written.at("length_unit"), "input");
-  EXPECT_TRUE(written.at("dh").at("rows")[0].at("a").is_null());
-  const TwoAxisIdentification back = identification_from_json(Json::parse(written.dump()));
+  const Json text = Json::parse(written.dump());  // NaN is printed as null
+  EXPECT_TRUE(text.at("dh").at("rows")[0].at("a").is_null());
+  const TwoAxisIdentification back = identification_from_json(text);
   EXPECT_EQ(back.summary.status, FitStatus::degenerate_input);
   EXPECT_FALSE(back.summary.output_written);
   EXPECT_TRUE(std::isnan(back.dh[0].a));
