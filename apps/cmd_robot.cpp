@@ -1,6 +1,6 @@
 // `arcid robot design|tune|trajectory`: the 2-DOF ankle robot's design check, patient tuning and
-// exercise trajectories (dissertation §3; KINEMATICS.md §2-3). This file registers the group and
-// the design check; tune and trajectory have their own files.
+// exercise trajectories (dissertation §3; docs/kinematics.md §2-3). This file registers the group
+// and the design check; tune and trajectory have their own files.
 #include <iostream>
 
 #include "arcid/interchange/json_codec.hpp"

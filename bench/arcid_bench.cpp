@@ -457,7 +457,7 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
   exp::write_manifest(
       dir,
       exp::ManifestHeader{
-          "benchmarks", "new: speed of every fitter against the one-pass moments kernel (issue 7)",
+          "benchmarks", "new: speed of every fitter against the one-pass moments kernel",
           2026, 1, 1},
       details, {"summary.csv", "mc.csv", "iterations.csv"}, wall_s);
 }
