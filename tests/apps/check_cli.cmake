@@ -6,6 +6,12 @@
 # TTY, run under a pseudo-terminal (script(1)): stdout and stderr both arrive as stdout;
 # SHELL, run through sh -c, so that an argument written '' is an empty argument (a CMake list
 # drops empty elements).
+if(NO_GLOB)
+  file(GLOB stale "${NO_GLOB}")  # left by an earlier run: the check is about this one
+  if(stale)
+    file(REMOVE_RECURSE ${stale})
+  endif()
+endif()
 set(input_args)
 if(STDIN)
   set(input_args INPUT_FILE ${STDIN})
