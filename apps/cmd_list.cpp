@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
 
@@ -56,12 +57,31 @@ void add_list_command(CLI::App& app, int& exit_code) {
                                   {"min_points", m.min_points},
                                   {"reference", m.reference}});
       }
+      out["axis"] = nlohmann::ordered_json::array();
+      for (const auto& m : axis_methods()) {
+        out["axis"].push_back({{"name", m.name},
+                               {"family", to_string(m.family)},
+                               {"min_markers", m.min_markers},
+                               {"pose_based", m.pose_based},
+                               {"axes", m.axes},
+                               {"reference", m.reference}});
+      }
       std::cout << out.dump(2) << '\n';
     } else {
       print_table("2D circle fitters (arcid fit2d --method NAME):", circle2_methods());
       print_table("\n3D plane fitters (arcid fit3d --plane NAME):", plane_methods());
       print_table("\n3D circle fitters (arcid fit3d --circle NAME; each after a plane fit):",
                   circle3_methods());
+      std::size_t axis_width = 0;
+      for (const auto& m : axis_methods()) {
+        axis_width = std::max(axis_width, std::string_view(m.name).size());
+      }
+      std::cout << "\nJoint-axis methods (arcid axis --method NAME; markers, pose-based):\n";
+      for (const auto& m : axis_methods()) {
+        std::cout << "  " << std::left << std::setw(static_cast<int>(axis_width + 2)) << m.name
+                  << std::setw(11) << to_string(m.family) << "min " << m.min_markers
+                  << (m.pose_based ? " pose" : "     ") << "  " << m.reference << '\n';
+      }
     }
     exit_code = 0;
   });

@@ -1,38 +1,19 @@
 #include "arcid/core/csv.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <fstream>
 #include <iostream>
-#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "arcid/core/file_io.hpp"
+#include "text_fields.hpp"
 
 namespace arcid {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::optional<double> parse_double(std::string_view field) {
-  field = trim(field);
-  if (field.empty()) return std::nullopt;
-  // from_chars takes no leading '+'; allow one, but not a second sign after it ("+-5").
-  if (field.front() == '+') {
-    field.remove_prefix(1);
-    if (field.empty() || field.front() == '-' || field.front() == '+') return std::nullopt;
-  }
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (ec != std::errc() || ptr != field.data() + field.size()) return std::nullopt;
-  return value;
-}
+using detail::parse_double;
+using detail::trim;
 
 // ' ' stands for runs of spaces and tabs.
 char detect_delimiter(std::string_view line) {
@@ -42,23 +23,14 @@ char detect_delimiter(std::string_view line) {
   return ' ';
 }
 
-std::vector<std::string_view> split_fields(std::string_view line, char delimiter) {
+std::vector<std::string_view> split_row(std::string_view line, char delimiter) {
+  if (delimiter != ' ') return detail::split_fields(line, delimiter);
   std::vector<std::string_view> fields;
-  if (delimiter == ' ') {
-    std::size_t start = 0;
-    while ((start = line.find_first_not_of(" \t", start)) != std::string_view::npos) {
-      const auto end = line.find_first_of(" \t", start);
-      fields.push_back(line.substr(start, end == std::string_view::npos ? end : end - start));
-      start = end;
-    }
-    return fields;
-  }
   std::size_t start = 0;
-  while (true) {
-    const auto at = line.find(delimiter, start);
-    fields.push_back(line.substr(start, at == std::string_view::npos ? at : at - start));
-    if (at == std::string_view::npos) break;
-    start = at + 1;
+  while ((start = line.find_first_not_of(" \t", start)) != std::string_view::npos) {
+    const auto end = line.find_first_of(" \t", start);
+    fields.push_back(line.substr(start, end == std::string_view::npos ? end : end - start));
+    start = end;
   }
   return fields;
 }
@@ -140,14 +112,10 @@ Eigen::MatrixXd read_points_csv(std::istream& in, int dims, const std::string& s
   char delimiter = 0;
   while (std::getline(in, raw)) {
     ++line_number;
-    std::string_view line = raw;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-    line = trim(line);
+    const std::string_view line = detail::content_of(raw);
     if (line.empty()) continue;
     if (delimiter == 0) delimiter = detect_delimiter(line);
-    const auto fields = split_fields(line, delimiter);
+    const auto fields = split_row(line, delimiter);
     bool any_number = false;
     for (const auto f : fields) any_number = any_number || parse_double(f).has_value();
     // Only the first content line may be a header, and only if no field parses as a number.

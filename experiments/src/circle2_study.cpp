@@ -14,8 +14,8 @@ void measure(const Circle2Fit& fit, const gen::Arc2Trial& t, const Eigen::Matrix
   r.status = fit.summary.status;
   r.iterations = fit.summary.iterations;
   const bool finite = fit.circle.center.allFinite() && std::isfinite(fit.circle.radius);
-  // docs/methods.md §4.4: a fit that did not converge, is not finite, or is more than 10× too large
-  // counts as a failure and is kept out of the error statistics.
+  // docs/methods.md §4.4: a fit that did not converge, is not finite, or is more than 10× too
+  // large counts as a failure: an infinite error in the all-trial statistics.
   r.failed = !fit.summary.ok() || !finite || fit.circle.radius > 10.0 * t.truth.radius;
   if (!finite) return;
   const Eigen::Vector3d e(fit.circle.center.x() - t.truth.center.x(),
@@ -55,14 +55,16 @@ std::string timing_csv(const std::vector<Circle2Cell>& cells, const MethodSet& m
 
 // The bound per scenario, from the true points of trial 0 (with uniform spacing every trial has
 // the same points): √(KCR_aa + KCR_bb) is the rms centre error and √KCR_RR the radius sd of an
-// efficient estimator, the reference lines of the error-vs-σ figures.
+// efficient estimator, and kcr_median_center the median centre error of a Gaussian efficient
+// estimator (to set beside median errors), the reference lines of the error-vs-σ figures.
 std::string kcr_csv(const std::vector<Circle2Cell>& cells, std::uint64_t seed) {
-  CsvTable t({"scenario", "kcr_rms_center", "kcr_sd_radius"});
+  CsvTable t({"scenario", "kcr_rms_center", "kcr_median_center", "kcr_sd_radius"});
   for (const Circle2Cell& cell : cells) {
     gen::Engine engine = gen::trial_engine(seed, scenario_id(cell.scenario.name), 0);
     const gen::Arc2Trial trial = gen::make_arc2_trial(cell.arc, cell.noise, engine);
     const Eigen::Matrix3d K = kcr_circle2(trial.truth, trial.true_points, cell.scenario.sigma);
-    t.add(cell.scenario.name).add(std::sqrt(K(0, 0) + K(1, 1))).add(std::sqrt(K(2, 2)));
+    t.add(cell.scenario.name).add(std::sqrt(K(0, 0) + K(1, 1)));
+    t.add(gaussian_norm_median(K.topLeftCorner<2, 2>())).add(std::sqrt(K(2, 2)));
     t.end_row();
   }
   return t.text();
@@ -85,9 +87,7 @@ void run_circle2_study(const std::string& experiment, const std::string& reprodu
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
         const Circle2Cell& cell = cells[static_cast<std::size_t>(s)];
-        gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(cell.scenario.name),
-                                               static_cast<std::uint64_t>(trial));
-        const gen::Arc2Trial t = gen::make_arc2_trial(cell.arc, cell.noise, engine);
+        const gen::Arc2Trial t = draw_circle2_trial(cell, cfg.seed, trial);
         const Eigen::Matrix3d kcr = kcr_circle2(t.truth, t.true_points, cell.scenario.sigma);
         for (std::size_t m = 0; m < out.size(); ++m) {
           measure(methods.circle2[m].fit(t.points), t, kcr, out[m]);
