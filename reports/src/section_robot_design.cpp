@@ -22,6 +22,7 @@ void render_robot_design(const SectionContext& ctx) {
   if (ctx.manifest.contains("findings")) {
     for (const auto& f : ctx.manifest.at("findings")) findings.push_back(f.get<std::string>());
   }
+  if (findings.empty()) findings.push_back("The manifest records no findings (an older run).");
   const Table s = Table::read(ctx.dir / "singularity.csv");
   std::vector<std::vector<std::string>> srows;
   for (std::size_t r = 0; r < s.rows(); ++r) {
