@@ -10,7 +10,7 @@
 #include "arcid/core/marker_io.hpp"
 #include "arcid/fitters/axis_method.hpp"
 #include "commands.hpp"
-#include "json_io.hpp"
+#include "arcid/interchange/json_codec.hpp"
 
 namespace arcid::cli {
 namespace {
@@ -41,7 +41,7 @@ Eigen::Vector3d parse_point(const std::string& text) {
 }
 
 nlohmann::ordered_json axis_json(const Axis3& axis) {
-  return {{"point", to_json_array(axis.point)}, {"direction", to_json_array(axis.direction)}};
+  return interchange::axis_to_json(axis);
 }
 
 std::string vector_text(const Eigen::Vector3d& x) {
