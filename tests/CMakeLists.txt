@@ -8,7 +8,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_file_io.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
@@ -24,7 +24,7 @@ arcid_add_test(test_generators
 arcid_add_test(test_kinematics_robot
   SOURCES kinematics/test_robot_kinematics.cpp kinematics/test_robot_jacobian.cpp
           kinematics/test_robot_design.cpp kinematics/test_robot_tuning.cpp
-          kinematics/test_robot_trajectory.cpp
+          kinematics/test_robot_trajectory.cpp kinematics/test_patient_axes_input.cpp
   LIBS arcid::kinematics Boost::random)
 arcid_add_test(test_fitters_fit3d
   SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
@@ -37,6 +37,10 @@ arcid_add_test(test_fitters_axis_methods
   SOURCES fitters/test_axis_methods.cpp
   LIBS arcid::fitters arcid::generators)
 
+arcid_add_test(test_interchange
+  SOURCES interchange/test_json_codec.cpp
+  LIBS arcid::interchange)
+
 add_subdirectory(apps)
 add_subdirectory(install)
 if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
@@ -45,6 +49,7 @@ endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
           experiments/test_summary_columns.cpp experiments/test_study_kcr.cpp
+          experiments/test_progress.cpp
           experiments/test_axis_methods.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "arcid/core/file_io.hpp"
 #include "gnuplot.hpp"
 #include "sections.hpp"
 
@@ -45,14 +46,21 @@ constexpr std::array kSections{
 };
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {
+  if (const std::string why = open_failure_reason(path); !why.empty()) {
+    throw std::runtime_error("cannot open " + path.string() + " (" + why + ")");
+  }
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ":0: cannot open file");
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
 }
+
+// What `arcid report --in` needs, for the error when a folder holds none of it.
+constexpr const char* kExpectedInput =
+    "expected a folder holding one folder per experiment, each with a manifest.json (the --out "
+    "of `arcid reproduce`, or the parent of `arcid run --out` folders)";
 
 // The section header: only the fields that mean something for this kind of output (a Monte
 // Carlo study has a seed, trials per cell and threads; a benchmark or a deterministic table
@@ -79,16 +87,17 @@ std::string provenance(const nlohmann::json& m) {
   return text + ".";
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
 
 }  // namespace
 
 ReportFiles write_report(const std::filesystem::path& in, const std::filesystem::path& out) {
-  std::filesystem::create_directories(out / "figures");
+  if (!std::filesystem::is_directory(in)) {
+    throw std::invalid_argument(in.string() + " is not a folder: " + kExpectedInput);
+  }
+  if (std::filesystem::exists(in / "manifest.json")) {
+    throw std::invalid_argument(in.string() +
+                                " is one experiment's output folder: " + kExpectedInput);
+  }
   Document doc;
   ReportFiles files;
   files.figures = gnuplot_available();
@@ -103,17 +112,19 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
       dirs.push_back(in / e.experiment);
     }
   }
-  if (std::filesystem::is_directory(in)) {
-    std::vector<std::filesystem::path> others;
-    for (const auto& entry : std::filesystem::directory_iterator(in)) {
-      if (std::filesystem::exists(entry.path() / "manifest.json") &&
-          std::find(dirs.begin(), dirs.end(), entry.path()) == dirs.end()) {
-        others.push_back(entry.path());
-      }
+  std::vector<std::filesystem::path> others;
+  for (const auto& entry : std::filesystem::directory_iterator(in)) {
+    if (std::filesystem::exists(entry.path() / "manifest.json") &&
+        std::find(dirs.begin(), dirs.end(), entry.path()) == dirs.end()) {
+      others.push_back(entry.path());
     }
-    std::sort(others.begin(), others.end());
-    dirs.insert(dirs.end(), others.begin(), others.end());
   }
+  std::sort(others.begin(), others.end());
+  dirs.insert(dirs.end(), others.begin(), others.end());
+  if (dirs.empty()) {
+    throw std::invalid_argument(in.string() + " holds no experiment output: " + kExpectedInput);
+  }
+  std::filesystem::create_directories(out / "figures");
   for (const auto& dir : dirs) {
     const nlohmann::json manifest = read_manifest(dir / "manifest.json");
     const std::string name = manifest.value("experiment", dir.filename().string());
@@ -142,8 +153,8 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
   }
   files.markdown = out / "report.md";
   files.html = out / "index.html";
-  write_text(files.markdown, doc.markdown());
-  write_text(files.html, doc.html("arcid reproduction report"));
+  write_file_atomic(files.markdown, doc.markdown());
+  write_file_atomic(files.html, doc.html("arcid reproduction report"));
   return files;
 }
 
