@@ -2,11 +2,14 @@
 # The main job: installs what is missing, builds the Release configuration, measures how a run
 # scales over threads and MPI ranks, times every fitter (arcid-bench), runs every experiment and
 # writes the report (out/report/index.html and out/report/report.md).
-#   bash scripts/main.sh            # the full run (about 6 minutes on 2 cores after the build)
+#   bash scripts/main.sh            # the full run (about 10 minutes on 2 cores after the build)
 #   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
+# Ceres logs a warning whenever a trial step's factorization fails (the solver then retries with
+# more damping): thousands of lines in the axis-method studies that say nothing about a result.
+export GLOG_minloglevel=2
 mkdir -p out
 bash scripts/measure_scaling.sh out >/dev/null
 bench=(--benchmark_out=out/bench.json --summary=out/bench.md --report_dir=out/benchmarks)
