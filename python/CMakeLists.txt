@@ -6,7 +6,7 @@ set(ARCID_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/arcid)
 # NO_EXTRAS: no LTO (the arcid libraries are not LTO objects, and it only slows the link).
 pybind11_add_module(arcid_python MODULE NO_EXTRAS
   src/module.cpp src/arrays.cpp src/method_options.cpp src/results.cpp src/fits.cpp
-  src/python_method.cpp src/studies.cpp)
+  src/python_method.cpp src/studies.cpp src/axis.cpp)
 set_target_properties(arcid_python PROPERTIES OUTPUT_NAME _arcid
   LIBRARY_OUTPUT_DIRECTORY ${ARCID_PYTHON_PACKAGE})
 target_link_libraries(arcid_python PRIVATE arcid::experiments OpenMP::OpenMP_CXX)

@@ -98,9 +98,24 @@ def identify(dp, ie, plane="svd", circle="geometric3d", neutral_index=-1):
 
 
 def methods():
-    """Every registered method: name, kind (circle2, plane, circle3), family, min_points,
-    reference."""
-    return _wrap(_arcid.methods())
+    """Every registered method: name, kind (circle2, plane, circle3, axis), family, min_points
+    (distal markers for an axis method), reference."""
+    return _wrap(_arcid.methods() + _arcid.axis_methods())
+
+
+def axis(distal, method="sara", proximal=None, reference=None, marker=0):
+    """A joint axis from marker trajectories, as ``arcid axis``: ``distal`` (and ``proximal``)
+    are (frames, markers, 3) arrays, or (frames, 3) for one marker, in the lab frame; missing
+    observations are NaN in all three coordinates. ``method`` is a name of the axis family
+    (``gl``, ``bcls``, ``geometric-axis``, ``sara``, ``att``, ``mfha``, ``two-axis``,
+    ``arc:<plane>+<circle3>``, which fits marker ``marker``).
+
+    Returns status, ok, message, iterations, the axis ``point`` (nearest ``reference``, default
+    the distal markers' centroid) and unit ``direction`` in the lab frame of the first kept
+    frame, the method's ``diagnostics``, and for ``two-axis`` the ``second`` axis with its D-H
+    row ``dh`` and ``rms_residual``. The fit runs without the GIL.
+    """
+    return _wrap(_arcid.axis(distal, method, proximal, reference, marker))
 
 
 def experiments():

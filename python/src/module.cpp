@@ -5,4 +5,5 @@ PYBIND11_MODULE(_arcid, m) {
   m.doc() = "arcid's C++ fitters, generators and experiments (use the arcid package)";
   arcid::py_binding::bind_fits(m);
   arcid::py_binding::bind_studies(m);
+  arcid::py_binding::bind_axis(m);
 }

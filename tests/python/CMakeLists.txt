@@ -1,6 +1,6 @@
 # The pytest suites of the Python module, one CTest case per file. They import the package from
 # build/python and compare with the arcid program (ARCID_CLI).
-foreach(suite fits arrays batch fit3d studies)
+foreach(suite fits arrays batch fit3d studies axis)
   add_test(NAME python.${suite}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)

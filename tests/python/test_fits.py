@@ -16,11 +16,11 @@ GEOMETRIC = [m.name for m in arcid.methods() if m.kind == "circle2" and m.family
 
 def test_registry_lists_every_kind():
     kinds = {m.kind for m in arcid.methods()}
-    assert kinds == {"circle2", "plane", "circle3"}
+    assert kinds == {"circle2", "plane", "circle3", "axis"}
     assert "hyper" in CIRCLE2 and "lm" in CIRCLE2
     for m in arcid.methods():
-        assert m.min_points >= 3 and m.reference and m.family in ("algebraic", "geometric",
-                                                                    "iterative")
+        assert m.min_points >= (1 if m.kind == "axis" else 3)
+        assert m.reference and m.family in ("algebraic", "geometric", "iterative")
 
 
 @pytest.mark.parametrize("method", CIRCLE2)
