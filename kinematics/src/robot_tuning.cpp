@@ -47,6 +47,8 @@ std::string_view to_string(TuningStatus status) {
       return "ok";
     case TuningStatus::clamped:
       return "clamped";
+    case TuningStatus::out_of_range:
+      return "out_of_range";
     case TuningStatus::degenerate_axes:
       return "degenerate_axes";
     case TuningStatus::non_finite_input:
@@ -139,10 +141,17 @@ RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient, const
   t.d2_exact = malleolar.z();
   t.d1 = o.clamp_to_ranges ? std::clamp(t.d1_exact, g.d1_range.lo, g.d1_range.hi) : t.d1_exact;
   t.d2 = o.clamp_to_ranges ? std::clamp(t.d2_exact, g.d2_range.lo, g.d2_range.hi) : t.d2_exact;
-  const bool clamped = t.d1 != t.d1_exact || t.d2 != t.d2_exact;
-  t.status = clamped ? TuningStatus::clamped : TuningStatus::ok;
-  t.message = clamped ? "a setting was outside its adjustable range and was clamped"
-                      : "settings inside the adjustable ranges";
+  const bool out = !g.d1_range.contains(t.d1_exact) || !g.d2_range.contains(t.d2_exact);
+  if (!out) {
+    t.status = TuningStatus::ok;
+    t.message = "settings inside the adjustable ranges";
+  } else if (o.clamp_to_ranges) {
+    t.status = TuningStatus::clamped;
+    t.message = "a setting was outside its adjustable range and was clamped";
+  } else {
+    t.status = TuningStatus::out_of_range;
+    t.message = "a setting lies outside its adjustable range (kept as computed: clamping is off)";
+  }
 
   const RobotGeometry tuned = with_settings(g, t.d1, t.d2);
   const PatientAxes robot = robot_axes_in_platform(tuned);

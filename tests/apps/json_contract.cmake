@@ -37,11 +37,12 @@ arcid_json_test(robot_design_reading_p
   ARGS robot design --json --step-deg 2 --reading P EXIT 0
   CHECKS reading==P constrained_mode.singular_inside_workspace==true
          constrained_mode.min_actuator_force_N==null)
-# robot tune: --no-clamp keeps the exact setting outside the range (the clamped run gives
-# D1 = 0.035 m, status clamped, exit 1); an axes file without "units" is read in --units.
+# robot tune: --no-clamp keeps the exact setting outside the range and says so (status
+# out_of_range, exit 1; the clamped run gives D1 = 0.035 m, status clamped, exit 1); an axes file
+# without "units" is read in --units.
 arcid_json_test(robot_tune_no_clamp
-  ARGS robot tune --ankle-model --step-deg 2 --no-clamp --json EXIT 0
-  CHECKS d1_m=-0.0078907:1e-6 d2_m=0.0576163:1e-6 d1_exact_m=-0.0078907:1e-6)
+  ARGS robot tune --ankle-model --step-deg 2 --no-clamp --json EXIT 1
+  CHECKS status==out_of_range d1_m=-0.0078907:1e-6 d2_m=0.0576163:1e-6 d1_exact_m=-0.0078907:1e-6)
 arcid_json_test(robot_tune_clamped
   ARGS robot tune --ankle-model --step-deg 2 --json EXIT 1
   CHECKS status==clamped d1_m=0.035:1e-12 d1_exact_m=-0.0078907:1e-6)

@@ -89,7 +89,10 @@ TEST(RobotTuning, ClampsOutOfRangeSettingsAndFlagsBadAxes) {
   EXPECT_NEAR(t.uaj.distance, 0.027, 1e-12);
   TuningOptions keep;
   keep.clamp_to_ranges = false;
-  EXPECT_EQ(tune_robot(g, tall, keep).status, TuningStatus::ok);
+  const RobotTuning kept = tune_robot(g, tall, keep);
+  EXPECT_EQ(kept.status, TuningStatus::out_of_range);
+  EXPECT_EQ(kept.d2, kept.d2_exact);
+  EXPECT_TRUE(kept.output_written());
 
   PatientAxes sagittal = tall;
   sagittal.uaj.direction = Eigen::Vector3d(1, 0, 0.1);

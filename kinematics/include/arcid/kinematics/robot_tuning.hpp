@@ -58,6 +58,7 @@ PatientAxes patient_axes_from_ankle_model(const AnkleModel& model);
 enum class TuningStatus {
   ok,                // settings inside the adjustable ranges
   clamped,           // a setting fell outside its range and was clamped (the output is written)
+  out_of_range,      // clamping off: a setting lies outside its range, kept as computed (written)
   degenerate_axes,   // UAJ vertical or parallel to the midsagittal plane, or STJ parallel to
                      // the sole; no output
   non_finite_input,  // NaN/Inf or zero direction; no output
@@ -97,7 +98,8 @@ struct RobotTuning {
   AxisMisalignment stj;
   DesignCheck design;  // the design check re-run at (d1, d2)
   [[nodiscard]] bool output_written() const {
-    return status == TuningStatus::ok || status == TuningStatus::clamped;
+    return status == TuningStatus::ok || status == TuningStatus::clamped ||
+           status == TuningStatus::out_of_range;
   }
 };
 
