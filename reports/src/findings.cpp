@@ -52,7 +52,9 @@ Comparison compare(const MethodValue& a, const MethodValue& b, double target) {
   if (!c.distinguishable && c.difference > 0.0) {
     const double n = std::max(a.trials, b.trials);
     const double ratio = 2.0 * c.se_difference / c.difference;
-    c.trials_to_settle = static_cast<long long>(std::ceil(n * ratio * ratio));
+    // Capped before the conversion: a tiny difference asks for more trials than a long long holds
+    // (and far more than any run).
+    c.trials_to_settle = static_cast<long long>(std::min(std::ceil(n * ratio * ratio), 1e15));
   }
   return c;
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -85,7 +86,10 @@ TEST(StudyKcr, EveryParameterAttainsTheBoundOnAFullCircleAtSmallNoise) {
     EXPECT_EQ(csv_number(r, "failures"), 0) << method;
     for (const std::string p : {"a", "b", "R"}) {
       const double ratio = csv_number(r, "mse_kcr_" + p), se = csv_number(r, "se_mse_kcr_" + p);
-      EXPECT_NEAR(se, std::sqrt(2.0 / kTrials), 0.3 * std::sqrt(2.0 / kTrials)) << method << p;
+      // The reported SE is itself estimated: the sample SD of a χ²₁ quantity (kurtosis 15) has a
+      // relative SE of √14/(2√N), 9 % at N = 400 (the ASan count); 5 of those, at least 30 %.
+      const double relative = std::max(0.3, 5.0 * std::sqrt(14.0) / (2.0 * std::sqrt(kTrials)));
+      EXPECT_NEAR(se, std::sqrt(2.0 / kTrials), relative * std::sqrt(2.0 / kTrials)) << method << p;
       EXPECT_NEAR(ratio, 1.0, 5.0 * std::sqrt(2.0 / kTrials) + 0.01) << method << " " << p;
     }
     // q sums the three: its mean ratio is the mean of theirs within the same noise.
