@@ -37,6 +37,7 @@ add_subdirectory(apps)
 add_subdirectory(install)
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
+          experiments/test_identification_study.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp

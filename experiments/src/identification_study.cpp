@@ -20,27 +20,33 @@ struct Pipeline {
   const Circle3Method* circle;
 };
 
-// The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
-// method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
-std::vector<Pipeline> pipelines(const MethodSet& methods) {
-  static const std::vector<Circle3Method> circle3 = make_circle3_methods(methods.circle2);
-  std::vector<Pipeline> out;
-  const PlaneMethod* svd = find_plane_method("svd");
-  for (const auto& c : circle3) {
-    if (c.circle2 != nullptr) out.push_back({"svd+" + c.name, svd, &c});
-  }
-  for (const char* plane : {"lm", "tsvd-gn"}) {
+// The pipelines of one study. It owns its 3D circle methods, which point into the study's
+// MethodSet::circle2; `pipelines` point into `circle3`, so the object is not copied or moved.
+struct Pipelines {
+  std::vector<Circle3Method> circle3;
+  std::vector<Pipeline> list;
+
+  // The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
+  // method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
+  explicit Pipelines(const MethodSet& methods) : circle3(make_circle3_methods(methods.circle2)) {
+    const PlaneMethod* svd = find_plane_method("svd");
     for (const auto& c : circle3) {
-      if (c.name == "constrained") {
-        out.push_back({std::string(plane) + "+constrained", find_plane_method(plane), &c});
+      if (c.circle2 != nullptr) list.push_back({"svd+" + c.name, svd, &c});
+    }
+    for (const char* plane : {"lm", "tsvd-gn"}) {
+      for (const auto& c : circle3) {
+        if (c.name == "constrained") {
+          list.push_back({std::string(plane) + "+constrained", find_plane_method(plane), &c});
+        }
       }
     }
+    for (const auto& c : circle3) {
+      if (c.name == "geometric3d") list.push_back({"svd+geometric3d", svd, &c});
+    }
   }
-  for (const auto& c : circle3) {
-    if (c.name == "geometric3d") out.push_back({"svd+geometric3d", svd, &c});
-  }
-  return out;
-}
+  Pipelines(const Pipelines&) = delete;
+  Pipelines& operator=(const Pipelines&) = delete;
+};
 
 // Extra metrics, in this order (see the study's extra_metrics).
 enum Extra { uaj_angle, uaj_distance, a_error, uaj_stj_angle_error, n_extra };
@@ -80,7 +86,8 @@ void run_identification_study(const std::string& experiment, const std::string& 
                               const MethodSet& methods, std::int64_t trials,
                               const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
-  const auto chain = pipelines(methods);
+  const Pipelines pipelines(methods);
+  const std::vector<Pipeline>& chain = pipelines.list;
   const AnkleModel model;
   Study study;
   study.experiment = experiment;
