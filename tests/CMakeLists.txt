@@ -29,6 +29,9 @@ arcid_add_test(test_fitters_fit3d
   SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
     fitters/test_observability.cpp
   LIBS arcid::fitters)
+arcid_add_test(test_fitters_options
+  SOURCES fitters/test_options_validation.cpp
+  LIBS arcid::fitters)
 arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp
   LIBS arcid::fitters arcid::kinematics)

@@ -5,13 +5,14 @@
 
 namespace arcid {
 namespace {
-constexpr std::array<std::pair<FitStatus, std::string_view>, 7> kNames{{
+constexpr std::array<std::pair<FitStatus, std::string_view>, 8> kNames{{
     {FitStatus::ok, "ok"},
     {FitStatus::max_iterations, "max_iterations"},
     {FitStatus::too_few_points, "too_few_points"},
     {FitStatus::non_finite_input, "non_finite_input"},
     {FitStatus::degenerate_input, "degenerate_input"},
     {FitStatus::numerical_failure, "numerical_failure"},
+    {FitStatus::invalid_options, "invalid_options"},
     {FitStatus::not_run, "not_run"},
 }};
 }  // namespace

@@ -129,6 +129,10 @@ AxisEstimate estimate_axis(Points3 points, const PlaneMethod* plane, const Circl
 TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 inversion_eversion,
                                         const TwoAxisOptions& options) {
   TwoAxisIdentification out;
+  if (const OptionsError bad = options.validate()) {
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
   out.uaj = estimate_axis(dorsi_plantarflexion, options.plane, options.circle);
   out.stj = estimate_axis(inversion_eversion, options.plane, options.circle);
   if (!out.uaj.fit.summary.output_written) {

@@ -5,8 +5,8 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_hyper(Points2 points, const HyperOptions& /*options*/) {
-  return detail::run_circle2_fit(points, 3, [](Points2 p, const Normalization2& norm) {
+Circle2Fit fit_circle_hyper(Points2 points, const HyperOptions& options) {
+  return detail::run_circle2_fit(points, options, 3, [](Points2 p, const Normalization2& norm) {
     const detail::AlgebraicRFactor factor = detail::algebraic_r_factor(p, norm);
     const double Mz = factor.z_mean;
     Eigen::Matrix4d N;       // N_H = 2T − P for centred data (METHODS.md §1 table)

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/points.hpp"
@@ -71,6 +72,19 @@ Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& ker
     out.circle = Circle2{};
   }
   return out;
+}
+
+// The same, after `options.validate()`: options out of range give invalid_options before the
+// points are read.
+template <typename Options, typename Kernel>
+Circle2Fit run_circle2_fit(Points2 points, const Options& options, Eigen::Index min_points,
+                           Kernel&& kernel) {
+  if (const OptionsError bad = options.validate()) {
+    Circle2Fit out;
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
+  return run_circle2_fit(points, min_points, std::forward<Kernel>(kernel));
 }
 
 // The algebraic circle A·z + B·u + C·v + D = 0 (METHODS.md §1) as a circle; NaN radius when

@@ -26,7 +26,7 @@ double sphere_cost(const Eigen::Matrix3Xd& q, const Eigen::Vector3d& c, double r
 
 Circle3Fit fit_circle3_constrained(Points3 points, const ConstrainedCircle3Options& options) {
   return detail::run_circle3_fit(
-      points, options.plane_fit, [&options](const detail::Circle3KernelInput& in) {
+      points, options, [&options](const detail::Circle3KernelInput& in) {
         const Eigen::Matrix3Xd q = in.normalization.apply(in.points);
         const Plane3 plane = detail::normalize_plane(in.plane, in.normalization);
         const Eigen::Vector3d& n = plane.normal;

@@ -87,7 +87,7 @@ struct Solution {
 
 Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& options) {
   return detail::run_circle3_fit(
-      points, options.plane_fit, [&options](const detail::Circle3KernelInput& in) {
+      points, options, [&options](const detail::Circle3KernelInput& in) {
         Circle3Fit fit;
         const Normalization3& norm = in.normalization;
         const Eigen::Matrix3Xd q = norm.apply(in.points);

@@ -17,7 +17,7 @@ constexpr double kShortChord = 1e-6;
 Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
                                  const ProjectedCircle3Options& options) {
   return detail::run_circle3_fit(
-      points, options.plane_fit, [circle2_fit](const detail::Circle3KernelInput& in) {
+      points, options, [circle2_fit](const detail::Circle3KernelInput& in) {
         const Eigen::Vector3d& n = in.plane.normal;
         const Eigen::Vector3d p1 = in.points.col(0);
         const Eigen::Vector3d origin = p1 - (n.dot(p1) - in.plane.offset) * n;

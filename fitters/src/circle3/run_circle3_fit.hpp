@@ -32,14 +32,20 @@ struct Circle3KernelInput {
   Normalization3 normalization;
 };
 
-template <typename Kernel>
-Circle3Fit run_circle3_fit(Points3 points, PlaneFitFn plane_fit, Kernel&& kernel) {
+// `options.validate()` first (options out of range give invalid_options before the points are
+// read); the plane is fitted with `options.plane_fit`.
+template <typename Options, typename Kernel>
+Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kernel) {
   Circle3Fit out;
+  if (const OptionsError bad = options.validate()) {
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
   if (auto bad = check_points(points, 3)) {
     out.summary = *bad;
     return out;
   }
-  const PlaneFit plane = fit_plane_with(plane_fit, points);
+  const PlaneFit plane = fit_plane_with(options.plane_fit, points);
   if (!plane.summary.output_written) {
     out.summary = plane.summary;
     return out;

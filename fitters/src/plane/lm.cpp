@@ -25,7 +25,7 @@ constexpr double kResidualRounding = 16.0 * std::numeric_limits<double>::epsilon
 }  // namespace
 
 PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
-  return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
+  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
     const double q_max = q.cwiseAbs().maxCoeff();
     Eigen::Vector4d p = detail::three_point_plane(q);

@@ -48,9 +48,15 @@ PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
                                          std::string_view converged_message, int iterations,
                                          double cost, const ObservabilityOptions& jacobian);
 
-template <typename Kernel>
-PlaneFit run_plane_fit(Points3 points, Kernel&& kernel) {
+// `options.validate()` first: options out of range give invalid_options before the points are
+// read.
+template <typename Options, typename Kernel>
+PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel) {
   PlaneFit out;
+  if (const OptionsError bad = options.validate()) {
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
   if (auto bad = check_points(points, 3)) {
     out.summary = *bad;
     return out;

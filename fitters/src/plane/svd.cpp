@@ -4,8 +4,8 @@
 
 namespace arcid {
 
-PlaneFit fit_plane_svd(Points3 points, const PlaneSvdOptions& /*options*/) {
-  return detail::run_plane_fit(points, [](const detail::NormalizedCloud& cloud) {
+PlaneFit fit_plane_svd(Points3 points, const PlaneSvdOptions& options) {
+  return detail::run_plane_fit(points, options, [](const detail::NormalizedCloud& cloud) {
     detail::PlaneKernelResult k;
     // The centred data's centroid is the origin, so D = 0 in normalized coordinates.
     k.abcd << cloud.left.col(2), 0.0;

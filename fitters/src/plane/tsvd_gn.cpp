@@ -17,7 +17,7 @@ constexpr int kMaxHalvings = 20;
 }  // namespace
 
 PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
-  return detail::run_plane_fit(points, [&options](const detail::NormalizedCloud& cloud) {
+  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedCloud& cloud) {
     const Eigen::Matrix3Xd& q = cloud.points;
     Eigen::Vector4d p = detail::three_point_plane(q);
     Eigen::VectorXd d = detail::plane_distances(q, p);

@@ -4,6 +4,7 @@
 // written. Messages are static strings (no allocation per fit), so a summary is cheap to copy.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -17,11 +18,23 @@ enum class FitStatus {
   non_finite_input,   // a NaN or infinite coordinate; no output
   degenerate_input,   // coincident or collinear points: no finite circle/plane; no output
   numerical_failure,  // breakdown inside the method (singular system, divergence); no output
+  invalid_options,    // an options field is out of its documented range; no output, data unread
   not_run,            // the method was not called
 };
 
 std::string_view to_string(FitStatus status);
 std::optional<FitStatus> fit_status_from_string(std::string_view text);
+
+// What an options struct's validate() returns: nullopt when every field is in its documented
+// range, else a static message naming the bad field.
+using OptionsError = std::optional<std::string_view>;
+
+// The checks the fitters' options share. NaN fails both (every comparison with NaN is false).
+inline bool valid_iteration_cap(int max_iterations) { return max_iterations >= 1; }
+inline bool finite_nonnegative(double x) {
+  return x >= 0.0 && x <= std::numeric_limits<double>::max();
+}
+inline bool finite_positive(double x) { return x > 0.0 && x <= std::numeric_limits<double>::max(); }
 
 struct FitSummary {
   FitStatus status = FitStatus::not_run;

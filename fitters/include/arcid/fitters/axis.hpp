@@ -56,6 +56,15 @@ struct TwoAxisOptions {
   // (1e-12) would call exactly parallel or intersecting joints skew with a wild common normal.
   double parallel_tolerance = 1e-9;
   double intersect_tolerance = 1e-9;
+
+  [[nodiscard]] OptionsError validate() const {
+    if (neutral_index < -1) return "neutral_index must be -1 (automatic) or a point index";
+    if (!finite_positive(relative_step)) return "relative_step must be finite and positive";
+    if (!finite_nonnegative(parallel_tolerance) || !finite_nonnegative(intersect_tolerance)) {
+      return "parallel_tolerance and intersect_tolerance must be finite and non-negative";
+    }
+    return std::nullopt;
+  }
 };
 
 // The ankle protocol's result: both axes, how they sit to each other, and a 2R D-H chain.

@@ -3,7 +3,9 @@
 
 namespace arcid {
 
-struct HyperOptions {};
+struct HyperOptions {
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+};
 
 // Hyperaccurate algebraic fit: A. Al-Sharadqah, N. Chernov, "Error analysis for circle fitting
 // algorithms", Electron. J. Statist. 3 (2009) 886–911, §7 (constraint N_H = 2T − P, eq. 7.5),

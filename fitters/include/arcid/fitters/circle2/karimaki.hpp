@@ -15,6 +15,13 @@ struct KarimakiOptions {
   // Noise standard deviation per coordinate, in input units, for the covariance (unit weights:
   // Cov = σ²·W⁻¹). NaN: estimated from the fit as σ̂² = χ²/(n − 3) (NaN when n = 3).
   double noise_sigma = kNaN;
+  // noise_sigma NaN (estimate it) or finite and > 0.
+  [[nodiscard]] OptionsError validate() const {
+    if (!std::isnan(noise_sigma) && !finite_positive(noise_sigma)) {
+      return "noise_sigma must be NaN (estimated) or finite and positive";
+    }
+    return std::nullopt;
+  }
 };
 
 // Karimäki's parameters relative to a reference point O (input units and frame): signed

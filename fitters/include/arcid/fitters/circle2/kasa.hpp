@@ -3,7 +3,9 @@
 
 namespace arcid {
 
-struct KasaOptions {};
+struct KasaOptions {
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+};
 
 // Kåsa (1976), "A circle fitting procedure and its error analysis", IEEE TIM 25:8–14, eq. (4):
 // minimise Σ(‖p_i − c‖² − R²)², linear in (a, b, R² − a² − b²). Solved on centred, scaled data

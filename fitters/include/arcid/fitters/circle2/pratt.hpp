@@ -3,7 +3,9 @@
 
 namespace arcid {
 
-struct PrattOptions {};
+struct PrattOptions {
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+};
 
 // Pratt's algebraic fit: V. Pratt, "Direct least-squares fitting of algebraic surfaces",
 // Computer Graphics (SIGGRAPH '87) 21(4) 145–152 (for circles: the constraint B² + C² − 4AD = 1,

@@ -13,6 +13,12 @@ struct RiemannOptions {
   // points land and so changes the estimate. ¼ is the scale of Chernov's SWFL code (division by
   // 2√⟨z⟩).
   double mean_square_radius = 0.25;
+  [[nodiscard]] OptionsError validate() const {
+    if (!finite_positive(mean_square_radius)) {
+      return "mean_square_radius must be finite and positive";
+    }
+    return std::nullopt;
+  }
 };
 
 // Riemann-sphere fit: B. Lillekjendlie, "Circular arcs fitted on a Riemann sphere", CVIU 67(3)

@@ -3,7 +3,9 @@
 
 namespace arcid {
 
-struct TaubinOptions {};
+struct TaubinOptions {
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+};
 
 // Taubin's fit: G. Taubin, "Estimation of planar curves, surfaces and nonplanar space curves
 // defined by implicit equations...", IEEE PAMI 13 (1991) 1115–1138 (the gradient-weighted algebraic

@@ -10,6 +10,7 @@ struct ThomasOptions {
   // from the origin is large against its spread (METHODS.md §2.9: at an offset of 1e5 with R = 1
   // the centre is off by ~1e2).
   bool raw_power_sums = false;
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
 };
 
 // Thomas & Chan: S. M. Thomas, Y. T. Chan, "A simple approach for the estimation of circular arc

@@ -15,6 +15,14 @@ struct TrustRegionOptions {
   // a step leaves the cost exactly unchanged, which bounds the accuracy at ~σ·√(ε/λ_min) in
   // normalized units, σ the rms residual and λ_min the flattest curvature of F/2n).
   double gradient_tolerance = 1e-12;
+  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0.
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    if (!finite_nonnegative(gradient_tolerance)) {
+      return "gradient_tolerance must be finite and non-negative";
+    }
+    return std::nullopt;
+  }
 };
 
 // Trust-region geometric fit with Ceres Solver: minimise F = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖,

@@ -6,6 +6,10 @@ namespace arcid {
 struct ConstrainedCircle3Options {
   PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
   int max_iterations = 100;
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // Sphere fit with the centre constrained to the fitted plane (dissertation §4.2 Step 2, eq. 11):

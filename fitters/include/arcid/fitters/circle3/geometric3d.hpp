@@ -7,6 +7,10 @@ struct Geometric3dOptions {
   PlaneFitFn plane_fit = nullptr;  // plane of the starting fit; nullptr: fit_plane_svd
   Circle2FitFn start = nullptr;    // 2D fit of the starting projected fit; nullptr: hyper
   int max_iterations = 2000;
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // The maximum-likelihood circle in space under i.i.d. isotropic Gaussian noise: minimise the sum

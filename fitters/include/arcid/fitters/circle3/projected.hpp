@@ -5,6 +5,7 @@ namespace arcid {
 
 struct ProjectedCircle3Options {
   PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // nullptr is the default
 };
 
 // Project, fit in 2D, map back (dissertation §4.3 Step 2, eq. 12). With the fitted plane (n, o):

@@ -8,6 +8,10 @@ struct PlaneLmOptions {
   // Column scaling of eq. 8 (h_i = 1/‖J_i‖). It changes the conditioning of each step, not the
   // minimiser: both settings converge to the same plane (tested).
   bool column_scaling = true;
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // Levenberg–Marquardt plane fit on the 4-parameter plane Ax + By + Cz + D = 0 (dissertation

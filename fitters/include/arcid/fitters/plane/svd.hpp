@@ -3,7 +3,9 @@
 
 namespace arcid {
 
-struct PlaneSvdOptions {};
+struct PlaneSvdOptions {
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+};
 
 // Total-least-squares plane by SVD: C. M. Shakarji, "Least-squares fitting algorithms of the NIST
 // algorithm testing system", J. Res. NIST 103 (1998) 633–641, §3.1; the dissertation's §4.3

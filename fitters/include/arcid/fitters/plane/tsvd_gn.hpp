@@ -12,6 +12,13 @@ struct PlaneTsvdGnOptions {
   // 1/√ε, so it carries no information. Genuine directions of a plane fit on a 10° arc are
   // ~1e-2·σ₁, far above.
   double relative_threshold = 1e-8;
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    if (!(relative_threshold >= 0.0 && relative_threshold < 1.0)) {
+      return "relative_threshold must be in [0, 1)";
+    }
+    return std::nullopt;
+  }
 };
 
 // Gauss–Newton plane fit whose step is the truncated-SVD solution of eq. 9 of the dissertation
