@@ -14,7 +14,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json range_json(const ValueRange& r) { return Json::array({r.min, r.max}); }
+Json range_json(const Interval& r) { return Json::array({r.lo, r.hi}); }
 
 Json positions_json(const PositionRanges& r) {
   return Json{{"x", range_json(r.x)}, {"y", range_json(r.y)}, {"z", range_json(r.z)}};
@@ -29,9 +29,9 @@ Json workspace_json(const AnkleWorkspace& w) {
               {"axis_angles", Json{{"knee_uaj", w.knee_uaj_deg}, {"uaj_stj", w.uaj_stj_deg}}}};
 }
 
-void print_row(const char* name, const ValueRange& computed, const ValueRange& seed, int decimals) {
-  std::printf("  %-6s %9.*f (%7.*f)   %9.*f (%7.*f)\n", name, decimals, computed.min, decimals,
-              seed.min, decimals, computed.max, decimals, seed.max);
+void print_row(const char* name, const Interval& computed, const Interval& seed, int decimals) {
+  std::printf("  %-6s %9.*f (%7.*f)   %9.*f (%7.*f)\n", name, decimals, computed.lo, decimals,
+              seed.lo, decimals, computed.hi, decimals, seed.hi);
 }
 
 void print_text(const AnkleWorkspace& w, const AnkleWorkspace& s, double sd) {

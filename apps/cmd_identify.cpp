@@ -8,6 +8,7 @@
 
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
+#include "arcid/core/units.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
@@ -18,7 +19,6 @@
 namespace arcid::cli {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string_view kind_name(LinePairKind kind) {
   switch (kind) {
@@ -37,12 +37,12 @@ std::string_view kind_name(LinePairKind kind) {
 nlohmann::ordered_json dh_json(const char* joint, const DhParameters& p, const DhParameters& sd) {
   return {
       {"joint", joint},
-      {"theta_deg", p.theta * kDeg},
+      {"theta_deg", p.theta * kDegreesPerRadian},
       {"d", p.d},
       {"a", p.a},
-      {"alpha_deg", p.alpha * kDeg},
+      {"alpha_deg", p.alpha * kDegreesPerRadian},
       {"sd",
-       {{"theta_deg", sd.theta * kDeg}, {"d", sd.d}, {"a", sd.a}, {"alpha_deg", sd.alpha * kDeg}}}};
+       {{"theta_deg", sd.theta * kDegreesPerRadian}, {"d", sd.d}, {"a", sd.a}, {"alpha_deg", sd.alpha * kDegreesPerRadian}}}};
 }
 
 nlohmann::ordered_json fit_json(const AxisEstimate& e, Points3 points) {
@@ -56,7 +56,7 @@ nlohmann::ordered_json fit_json(const AxisEstimate& e, Points3 points) {
           {"iterations", e.fit.summary.iterations},
           {"rms_residual", written ? rms(circle3_distances(points, e.fit.circle)) : kNaN},
           {"noise_sigma", e.noise_sigma},
-          {"direction_sd_deg", e.direction_sd * kDeg},
+          {"direction_sd_deg", e.direction_sd * kDegreesPerRadian},
           {"point_sd", e.point_sd}};
 }
 
@@ -113,8 +113,8 @@ void add_identify_command(CLI::App& app, int& exit_code) {
           {"reference_frame", "input (digitizer)"},  // "frame" is robot tune's transform block
           {"axes", {{"uaj", axis_json(id.uaj.axis)}, {"stj", axis_json(id.stj.axis)}}},
           {"fits", {{"uaj", fit_json(id.uaj, dp)}, {"stj", fit_json(id.stj, ie)}}},
-          {"angle_deg", id.angle * kDeg},
-          {"angle_sd_deg", id.angle_sd * kDeg},
+          {"angle_deg", id.angle * kDegreesPerRadian},
+          {"angle_sd_deg", id.angle_sd * kDegreesPerRadian},
           {"distance", id.distance},
           {"distance_sd", id.distance_sd},
           {"common_normal",
@@ -148,19 +148,19 @@ void add_identify_command(CLI::App& app, int& exit_code) {
       std::cout << "status    " << to_string(id.summary.status) << " (" << id.summary.message
                 << ")\nmethods   plane " << plane->name << ", circle " << circle->name
                 << "\nUAJ       point " << v(id.uaj.axis.point) << " direction "
-                << v(id.uaj.axis.direction) << " (±" << id.uaj.direction_sd * kDeg
+                << v(id.uaj.axis.direction) << " (±" << id.uaj.direction_sd * kDegreesPerRadian
                 << "°)\nSTJ       point " << v(id.stj.axis.point) << " direction "
-                << v(id.stj.axis.direction) << " (±" << id.stj.direction_sd * kDeg
-                << "°)\nangle     " << id.angle * kDeg << "° ± " << id.angle_sd * kDeg
+                << v(id.stj.axis.direction) << " (±" << id.stj.direction_sd * kDegreesPerRadian
+                << "°)\nangle     " << id.angle * kDegreesPerRadian << "° ± " << id.angle_sd * kDegreesPerRadian
                 << "°\ndistance  " << id.distance << " ± " << id.distance_sd << " ("
                 << kind_name(id.common_normal.kind) << ")\n";
       const char* names[] = {"UAJ->STJ", "STJ->mark"};
       for (int r = 0; r < 2; ++r) {
         const DhParameters& p = id.dh[r];
         const DhParameters& s = id.dh_sd[r];
-        std::cout << "D-H " << names[r] << "  theta " << p.theta * kDeg << "° ± " << s.theta * kDeg
+        std::cout << "D-H " << names[r] << "  theta " << p.theta * kDegreesPerRadian << "° ± " << s.theta * kDegreesPerRadian
                   << "°, d " << p.d << " ± " << s.d << ", a " << p.a << " ± " << s.a << ", alpha "
-                  << p.alpha * kDeg << "° ± " << s.alpha * kDeg << "°\n";
+                  << p.alpha * kDegreesPerRadian << "° ± " << s.alpha * kDegreesPerRadian << "°\n";
       }
       std::cout << "O4        UAJ " << id.uaj.observability.o4 << ", STJ "
                 << id.stj.observability.o4 << '\n';

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle_model.hpp"
 #include "arcid/kinematics/robot_design.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
@@ -26,7 +27,6 @@ namespace arcid::cli {
 namespace {
 
 using json = nlohmann::ordered_json;
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // Options shared by the three subcommands.
 struct RobotArgs {
@@ -378,7 +378,7 @@ json axis_json(const Axis3& a) {
 }
 
 json misalignment_json(const AxisMisalignment& m) {
-  return {{"angle_deg", m.angle / kDegree},
+  return {{"angle_deg", m.angle / kRadiansPerDegree},
           {"distance_m", m.distance},
           {"max_distance_m", m.max_distance}};
 }
@@ -468,7 +468,7 @@ void add_robot_command(CLI::App& app, int& exit_code) {
     o.rotate_foot_to_uaj = !tune_args.keep_foot_direction;
     o.design = design_options_from(tune_args.shared);
     const RobotTuning t = tune_robot(g, patient, o);
-    const bool written = t.output_written();
+    const bool written = t.output_written;
     if (tune_args.shared.json) {
       json out = {
           {"status", to_string(t.status)},
@@ -483,7 +483,7 @@ void add_robot_command(CLI::App& app, int& exit_code) {
           {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
           {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
       if (written) {
-        out["foot_rotation_deg"] = t.foot_rotation / kDegree;
+        out["foot_rotation_deg"] = t.foot_rotation / kRadiansPerDegree;
         out["foot_offset_m"] = to_json_array(t.foot_offset);
         out["misalignment"] = {{"uaj", misalignment_json(t.uaj)},
                                {"stj", misalignment_json(t.stj)}};
@@ -498,11 +498,11 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                   << g.d1_range.lo << ", " << g.d1_range.hi << "])\n"
                   << "D2          " << t.d2 << " m (exact " << t.d2_exact << ", range ["
                   << g.d2_range.lo << ", " << g.d2_range.hi << "])\n"
-                  << "foot        turned " << t.foot_rotation / kDegree
+                  << "foot        turned " << t.foot_rotation / kRadiansPerDegree
                   << " deg about the vertical, slid " << t.foot_offset.x() << " m along x_p\n"
-                  << "UAJ         " << t.uaj.angle / kDegree << " deg, distance " << t.uaj.distance
+                  << "UAJ         " << t.uaj.angle / kRadiansPerDegree << " deg, distance " << t.uaj.distance
                   << " m (max " << t.uaj.max_distance << " m)\n"
-                  << "STJ         " << t.stj.angle / kDegree << " deg, distance " << t.stj.distance
+                  << "STJ         " << t.stj.angle / kRadiansPerDegree << " deg, distance " << t.stj.distance
                   << " m (max " << t.stj.max_distance << " m)\n\n"
                   << "design check at this setting:\n";
         print_design(std::cout, t.design, with_settings(g, t.d1, t.d2), o.design);

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "arcid/core/lines.hpp"
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
 #include "arcid/fitters/axis.hpp"
@@ -48,7 +49,6 @@ namespace {
 
 using namespace arcid;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Scenario2 {
   const char* name;
@@ -68,8 +68,8 @@ gen::Arc2Trial make_input(const Scenario2& s, int n) {
   gen::Arc2Spec spec;
   spec.circle = Circle2{{0.0, 0.0}, 1.0};
   const double span = s.span_deg == 360.0 ? 360.0 * (n - 1) / n : s.span_deg;
-  spec.start = -0.5 * span * kDeg;
-  spec.span = span * kDeg;
+  spec.start = -0.5 * span * kRadiansPerDegree;
+  spec.span = span * kRadiansPerDegree;
   spec.n = n;
   gen::Engine engine = gen::trial_engine(2026, static_cast<std::uint64_t>(n), 0);
   return gen::make_arc2_trial(spec, gen::NoiseModel::gaussian(s.sigma), engine);
@@ -82,8 +82,8 @@ gen::Arc3Trial make_input3(int n) {
   spec.axis.point = Eigen::Vector3d(0.4, -0.7, 1.3);
   spec.axis.direction = Eigen::Vector3d(0.3, -0.5, 0.81).normalized();
   spec.point = spec.axis.point + spec.axis.direction.unitOrthogonal();
-  spec.start_angle = -30.0 * kDeg;
-  spec.span = 60.0 * kDeg;
+  spec.start_angle = -30.0 * kRadiansPerDegree;
+  spec.span = 60.0 * kRadiansPerDegree;
   spec.n = n;
   gen::Engine engine = gen::trial_engine(2026, 3000 + static_cast<std::uint64_t>(n), 0);
   return gen::make_arc3_trial(spec, gen::NoiseModel::gaussian(kScenarios2[0].sigma), engine);
@@ -208,9 +208,9 @@ void register_identify() {
       return;
     }
     state.counters["uaj_angle_error_deg"] =
-        angle_between_lines(id.uaj.axis.direction, trial.true_uaj.direction) / kDeg;
+        angle_between_lines(id.uaj.axis.direction, trial.true_uaj.direction) / kRadiansPerDegree;
     state.counters["stj_angle_error_deg"] =
-        angle_between_lines(id.stj.axis.direction, trial.true_stj.direction) / kDeg;
+        angle_between_lines(id.stj.axis.direction, trial.true_stj.direction) / kRadiansPerDegree;
     state.counters["a_error_mm"] = std::abs(id.distance - std::abs(trial.true_uaj_to_stj.a));
     state.counters["iterations"] = id.uaj.fit.summary.iterations + id.stj.fit.summary.iterations;
     state.SetItemsProcessed(state.iterations() * (protocol.dp_count + protocol.ie_count));
@@ -239,8 +239,8 @@ void register_mc() {
           for (const int n : {20, 50, 100}) {
             study.scenarios.push_back({"arc60_n" + std::to_string(n), n, 0.06, {}});
             gen::Arc2Spec arc;
-            arc.start = 60.0 * kDeg;
-            arc.span = 60.0 * kDeg;
+            arc.start = 60.0 * kRadiansPerDegree;
+            arc.span = 60.0 * kRadiansPerDegree;
             arc.n = n;
             arcs.push_back(arc);
           }
@@ -301,8 +301,8 @@ std::vector<IterationRow> geometric_iterations() {
       std::vector<int> iterations;
       for (int t = 0; t < kIterationTrials; ++t) {
         gen::Arc2Spec spec;
-        spec.start = -30.0 * kDeg;
-        spec.span = 60.0 * kDeg;
+        spec.start = -30.0 * kRadiansPerDegree;
+        spec.span = 60.0 * kRadiansPerDegree;
         spec.n = n;
         gen::Engine engine =
             gen::trial_engine(7, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(t));

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/adversarial_corpus.hpp"
 
 #include <Eigen/Geometry>
@@ -15,7 +16,6 @@ namespace arcid::exp {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double deg = pi / 180.0;
 
 // Correctness on exact data, relative to R: the points carry rounding of their own magnitude
 // (ε ≈ 2e-16) and a 90° arc amplifies it by at most ~10²; 1e-9 leaves three orders of margin.
@@ -329,13 +329,13 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
     // Exact points: the centre's sensitivity to the coordinates' rounding grows like 1/θ² (≈ 3e3
     // at 1°) for the geometric fit, yet the errors stay ~1e-12 R: kExactRelative has 100× margin.
     cases.push_back(make(span_deg < 2 ? "arc_1deg" : "arc_5deg", "exact points, 20 on the arc",
-                         arc(truth, 0.7, span_deg * deg, 20), truth, 10,
+                         arc(truth, 0.7, span_deg * kRadiansPerDegree, 20), truth, 10,
                          exact(10, "exact points determine the circle on any arc")));
   }
   {
     const Circle2 truth{{1.0, 2.0}, 10.0};
     const double sigma = 1e-3;
-    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * deg, 2000);
+    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * kRadiansPerDegree, 2000);
     cases.push_back(make("arc_5deg_noisy", "2000 points on a 5° arc of R = 10, σ = 1e-3",
                          add_noise(t, sigma, 5), truth, 10,
                          from_kcr(truth, t, sigma, "within 8σ of the KCR bound")));

@@ -15,7 +15,7 @@ namespace arcid::exp {
 namespace {
 
 void add_ranges(CsvTable& t, const std::string& table, const char* names[3],
-                const ValueRange* computed[3], const ValueRange* seed[3], const char* unit) {
+                const Interval* computed[3], const Interval* seed[3], const char* unit) {
   for (int i = 0; i < 3; ++i) {
     t.add(table).add(names[i]).add(unit).add(computed[i]->min).add(computed[i]->max);
     t.add(seed[i]->min).add(seed[i]->max);
@@ -37,12 +37,12 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   CsvTable t({"table", "quantity", "unit", "min", "max", "seed_min", "seed_max"});
   const char* xyz[3] = {"x", "y", "z"};
   const char* rpy[3] = {"roll", "pitch", "yaw"};
-  const ValueRange* t1[3] = {&w.table1.x, &w.table1.y, &w.table1.z};
-  const ValueRange* s1[3] = {&s.table1.x, &s.table1.y, &s.table1.z};
-  const ValueRange* t2[3] = {&w.table2.roll, &w.table2.pitch, &w.table2.yaw};
-  const ValueRange* s2[3] = {&s.table2.roll, &s.table2.pitch, &s.table2.yaw};
-  const ValueRange* t3[3] = {&w.table3.x, &w.table3.y, &w.table3.z};
-  const ValueRange* s3[3] = {&s.table3.x, &s.table3.y, &s.table3.z};
+  const Interval* t1[3] = {&w.table1.x, &w.table1.y, &w.table1.z};
+  const Interval* s1[3] = {&s.table1.x, &s.table1.y, &s.table1.z};
+  const Interval* t2[3] = {&w.table2.roll, &w.table2.pitch, &w.table2.yaw};
+  const Interval* s2[3] = {&s.table2.roll, &s.table2.pitch, &s.table2.yaw};
+  const Interval* t3[3] = {&w.table3.x, &w.table3.y, &w.table3.z};
+  const Interval* s3[3] = {&s.table3.x, &s.table3.y, &s.table3.z};
   add_ranges(t, "table1", xyz, t1, s1, "mm");
   add_ranges(t, "table2", rpy, t2, s2, "deg");
   add_ranges(t, "table3", xyz, t3, s3, "mm");
@@ -58,8 +58,8 @@ void run(const RunConfig& cfg, const MethodSet& /*methods*/, const std::filesyst
   const Eigen::Vector3d pf0 = model.p_f({0.0, 0.0});
   CsvTable surface(
       {"dp_deg", "ie_deg", "x_mm", "y_mm", "z_mm", "roll_deg", "pitch_deg", "yaw_deg"});
-  for (double dp = nominal.dp_range.min; dp <= nominal.dp_range.max + 1e-9; dp += 2.0) {
-    for (double ie = nominal.ie_range.min; ie <= nominal.ie_range.max + 1e-9; ie += 2.0) {
+  for (double dp = nominal.dp_range.lo; dp <= nominal.dp_range.hi + 1e-9; dp += 2.0) {
+    for (double ie = nominal.ie_range.lo; ie <= nominal.ie_range.hi + 1e-9; ie += 2.0) {
       const Eigen::Vector3d p = table_coordinates(model.p_f({dp, ie}) - pf0);
       const RollPitchYaw r = model.foot_rpy_deg({dp, ie});
       surface.add(dp).add(ie).add(p.x()).add(p.y()).add(p.z());

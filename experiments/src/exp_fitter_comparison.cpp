@@ -11,10 +11,11 @@
 #include "circle2_study.hpp"
 #include "experiments_list.hpp"
 
+#include "arcid/core/units.hpp"
+
 namespace arcid::exp {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   std::vector<Circle2Cell> cells;
@@ -22,8 +23,8 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
     Circle2Cell c;
     c.scenario = {"arc60_n" + std::to_string(n), n, 0.06, {{"arc_deg", 60.0}, {"radius", 1.0}}};
     c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
-    c.arc.start = 60.0 * kDeg;
-    c.arc.span = 60.0 * kDeg;
+    c.arc.start = 60.0 * kRadiansPerDegree;
+    c.arc.span = 60.0 * kRadiansPerDegree;
     c.arc.n = n;
     c.arc.spacing = gen::Spacing::uniform;
     c.noise = gen::NoiseModel::gaussian(0.06);

@@ -8,10 +8,11 @@
 #include "circle2_study.hpp"
 #include "experiments_list.hpp"
 
+#include "arcid/core/units.hpp"
+
 namespace arcid::exp {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   const std::vector<double> sigmas{1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
@@ -27,8 +28,8 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
         std::snprintf(name, sizeof name, "n%d_arc%g_sigma%g", n, span, sigma);
         c.scenario = {name, n, sigma, {{"arc_deg", span}, {"sigma_over_r", sigma}}};
         c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
-        c.arc.start = -0.5 * span_used * kDeg;
-        c.arc.span = span_used * kDeg;
+        c.arc.start = -0.5 * span_used * kRadiansPerDegree;
+        c.arc.span = span_used * kRadiansPerDegree;
         c.arc.n = n;
         c.arc.spacing = gen::Spacing::uniform;
         c.noise = gen::NoiseModel::gaussian(sigma);

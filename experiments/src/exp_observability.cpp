@@ -21,7 +21,7 @@ namespace {
 struct PoseSet {
   const char* name;
   int count;
-  AngleRangeDeg range;
+  Interval range;
   gen::Spacing spacing;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/registry.hpp"
@@ -11,7 +12,6 @@
 namespace arcid::exp {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // One identification pipeline: a plane method and a circle method (DESIGN.md names).
 struct Pipeline {
@@ -60,10 +60,10 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
   measure_axis_errors(id.stj, t.ie, sigma, r);
-  r.extra[uaj_angle] = angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kRadToDeg;
+  r.extra[uaj_angle] = angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kDegreesPerRadian;
   r.extra[uaj_distance] = distance_to_line(t.dp.truth.center, id.uaj.axis);
   r.extra[a_error] = std::abs(id.distance - std::abs(t.true_uaj_to_stj.a));
-  const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kRadToDeg;
+  const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kDegreesPerRadian;
   r.extra[uaj_stj_angle_error] = std::abs(angle_as_lines - t.true_uaj_stj_angle_deg);
 }
 
@@ -77,7 +77,7 @@ void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc
   compare_with_kcr<6>(circle3_error(arc.truth, est), kcr_circle3(arc.truth, arc.true_points, sigma),
                       r);
   r.axis_angle_deg =
-      angle_between_lines(estimate.axis.direction, arc.true_axis.direction) * kRadToDeg;
+      angle_between_lines(estimate.axis.direction, arc.true_axis.direction) * kDegreesPerRadian;
   r.axis_distance = distance_to_line(arc.truth.center, estimate.axis);
 }
 
@@ -111,9 +111,9 @@ void run_identification_study(const std::string& experiment, const std::string& 
       {"marker", "P8 = P_f + (0, -140, 0) mm in foot coordinates [ASSUMP]"},
       {"protocol",
        {{"dp_points", protocol.dp_count},
-        {"dp_range_deg", {protocol.dp_range.min, protocol.dp_range.max}},
+        {"dp_range_deg", {protocol.dp_range.lo, protocol.dp_range.hi}},
         {"ie_points", protocol.ie_count},
-        {"ie_range_deg", {protocol.ie_range.min, protocol.ie_range.max}}}},
+        {"ie_range_deg", {protocol.ie_range.lo, protocol.ie_range.hi}}}},
       {"sigma_mm", sigmas},
       {"sigma_note", "0.04: the seed's σ in model units (mm); 0.4 mm: a digitizer-realistic σ"},
       {"metrics",

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 
 #include <cmath>
@@ -6,15 +7,14 @@
 namespace arcid::gen {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // One arc of the marker: `pose(t_deg)` gives the joint angles at the k-th angle of the range.
 template <typename Pose>
-Arc3Trial marker_arc(const AnkleModel& model, const Axis3& axis, AngleRangeDeg range, int count,
+Arc3Trial marker_arc(const AnkleModel& model, const Axis3& axis, Interval range, int count,
                      Spacing spacing, const NoiseModel& noise, Engine& engine, Pose pose) {
   Arc3Trial arc;
-  const Eigen::VectorXd deg = arc_angles(range.min, range.max - range.min, count, spacing, engine);
-  arc.true_angles = deg * kRadPerDeg;
+  const Eigen::VectorXd deg = arc_angles(range.lo, range.hi - range.lo, count, spacing, engine);
+  arc.true_angles = deg * kRadiansPerDegree;
   arc.true_points.resize(3, deg.size());
   for (Eigen::Index k = 0; k < deg.size(); ++k) arc.true_points.col(k) = model.marker(pose(deg(k)));
   const Eigen::Vector3d u = axis.direction.normalized();
@@ -39,7 +39,7 @@ AnkleProtocolSpec AnkleProtocolSpec::experimental() {
 
 std::string_view validate(const AnkleProtocolSpec& spec) {
   if (spec.dp_count < 1 || spec.ie_count < 1) return "each ankle arc needs at least 1 point";
-  for (double v : {spec.dp_range.min, spec.dp_range.max, spec.ie_range.min, spec.ie_range.max,
+  for (double v : {spec.dp_range.lo, spec.dp_range.hi, spec.ie_range.lo, spec.ie_range.hi,
                    spec.dp_arc_ie_deg, spec.ie_arc_dp_deg}) {
     if (!std::isfinite(v)) return "ankle protocol angles must be finite";
   }
@@ -53,7 +53,7 @@ AnkleTrial make_ankle_trial(const AnkleModel& model, const AnkleProtocolSpec& sp
   trial.true_stj = model.stj(spec.ie_arc_dp_deg);
   trial.true_uaj_to_stj = model.uaj_to_stj(spec.ie_arc_dp_deg);
   trial.true_uaj_stj_angle_deg =
-      angle_between_lines(trial.true_uaj.direction, trial.true_stj.direction) / kRadPerDeg;
+      angle_between_lines(trial.true_uaj.direction, trial.true_stj.direction) / kRadiansPerDegree;
   trial.true_marker_in_foot = model.marker_in_foot();
   trial.dp = marker_arc(model, trial.true_uaj, spec.dp_range, spec.dp_count, spec.spacing, noise,
                         engine, [&](double dp) {

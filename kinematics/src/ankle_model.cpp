@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle_model.hpp"
 
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace arcid {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The knee frame as D-H frame 0: its z (the knee axis) is the first, fixed, "joint" axis.
 const DhFrame kKneeFrame{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
@@ -46,7 +46,7 @@ DhChain mirrored(DhChain chain) {
 }
 
 Eigen::VectorXd joint_vector(const AnkleAngles& a) {
-  return Eigen::Vector2d(a.dp_deg * kRadPerDeg, a.ie_deg * kRadPerDeg);
+  return Eigen::Vector2d(a.dp_deg * kRadiansPerDegree, a.ie_deg * kRadiansPerDegree);
 }
 
 }  // namespace
@@ -104,21 +104,21 @@ Axis3 AnkleModel::stj(double dp_deg) const {
 
 DhParameters AnkleModel::uaj_to_stj(double dp_deg) const {
   DhParameters row = chain_.links[1].parameters;
-  row.theta += dp_deg * kRadPerDeg;
+  row.theta += dp_deg * kRadiansPerDegree;
   return row;
 }
 
 double AnkleModel::knee_uaj_angle_deg() const {
-  return angle_between_lines(Eigen::Vector3d::UnitZ(), uaj().direction) / kRadPerDeg;
+  return angle_between_lines(Eigen::Vector3d::UnitZ(), uaj().direction) / kRadiansPerDegree;
 }
 
 double AnkleModel::uaj_stj_angle_deg() const {
-  return angle_between_lines(uaj().direction, stj(0.0).direction) / kRadPerDeg;
+  return angle_between_lines(uaj().direction, stj(0.0).direction) / kRadiansPerDegree;
 }
 
 RollPitchYaw AnkleModel::foot_rpy_deg(const AnkleAngles& angles) const {
   const RollPitchYaw rad = roll_pitch_yaw(shank_T_foot(angles).linear());
-  return RollPitchYaw{rad.roll / kRadPerDeg, rad.pitch / kRadPerDeg, rad.yaw / kRadPerDeg};
+  return RollPitchYaw{rad.roll / kRadiansPerDegree, rad.pitch / kRadiansPerDegree, rad.yaw / kRadiansPerDegree};
 }
 
 }  // namespace arcid

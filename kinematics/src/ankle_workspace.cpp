@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle_workspace.hpp"
 
 #include <algorithm>
@@ -10,7 +11,6 @@
 namespace arcid {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A vector-valued function on a box; each output's minimum and maximum are wanted.
 using Objective = std::function<Eigen::Vector3d(const Eigen::VectorXd&)>;
@@ -50,7 +50,7 @@ void compass_search(const Objective& f, int output, double sense, const Box& box
 }
 
 // Minimum and maximum of each of the three outputs over the box.
-std::array<ValueRange, 3> box_extremes(const Objective& f, const Box& box, bool refine,
+std::array<Interval, 3> box_extremes(const Objective& f, const Box& box, bool refine,
                                        double tolerance) {
   const Eigen::Index dim = box.lo.size();
   std::array<double, 3> lo_value, hi_value;
@@ -82,7 +82,7 @@ std::array<ValueRange, 3> box_extremes(const Objective& f, const Box& box, bool 
     }
     done = d == dim;
   }
-  std::array<ValueRange, 3> out;
+  std::array<Interval, 3> out;
   for (int k = 0; k < 3; ++k) {
     if (refine) {
       double best_lo = lo_value[k], best_hi = -hi_value[k];
@@ -91,7 +91,7 @@ std::array<ValueRange, 3> box_extremes(const Objective& f, const Box& box, bool 
       lo_value[k] = best_lo;
       hi_value[k] = -best_hi;
     }
-    out[k] = ValueRange{lo_value[k], hi_value[k]};
+    out[k] = Interval{lo_value[k], hi_value[k]};
   }
   return out;
 }
@@ -102,15 +102,15 @@ int levels(double range, double step) {
 
 Box input_box(const AnkleParameters& p, double step) {
   Box box;
-  box.lo = Eigen::Vector2d(p.dp_range.min, p.ie_range.min);
-  box.hi = Eigen::Vector2d(p.dp_range.max, p.ie_range.max);
+  box.lo = Eigen::Vector2d(p.dp_range.lo, p.ie_range.lo);
+  box.hi = Eigen::Vector2d(p.dp_range.hi, p.ie_range.hi);
   box.levels.resize(2);
-  box.levels << levels(p.dp_range.max - p.dp_range.min, step),
-      levels(p.ie_range.max - p.ie_range.min, step);
+  box.levels << levels(p.dp_range.hi - p.dp_range.lo, step),
+      levels(p.ie_range.hi - p.ie_range.lo, step);
   return box;
 }
 
-PositionRanges position_ranges(const std::array<ValueRange, 3>& r) { return {r[0], r[1], r[2]}; }
+PositionRanges position_ranges(const std::array<Interval, 3>& r) { return {r[0], r[1], r[2]}; }
 
 }  // namespace
 
@@ -123,13 +123,13 @@ AnkleUncertainty AnkleUncertainty::isman_inman(double k) {
 AnkleParameters perturb_axes(const AnkleParameters& nominal, const std::array<double, 4>& offsets) {
   AnkleParameters p = nominal;
   const Eigen::Vector3d u = nominal.uaj_direction.normalized();
-  const double t = std::asin(std::clamp(u.x(), -1.0, 1.0)) + offsets[0] * kRadPerDeg;
-  const double phi = std::atan2(u.y(), -u.z()) + offsets[1] * kRadPerDeg;
+  const double t = std::asin(std::clamp(u.x(), -1.0, 1.0)) + offsets[0] * kRadiansPerDegree;
+  const double phi = std::atan2(u.y(), -u.z()) + offsets[1] * kRadiansPerDegree;
   p.uaj_direction =
       Eigen::Vector3d(std::sin(t), std::cos(t) * std::sin(phi), -std::cos(t) * std::cos(phi));
   const Eigen::Vector3d v = nominal.stj_direction.normalized();
-  const double e = std::asin(std::clamp(v.x(), -1.0, 1.0)) + offsets[2] * kRadPerDeg;
-  const double psi = std::atan2(v.z(), v.y()) + offsets[3] * kRadPerDeg;
+  const double e = std::asin(std::clamp(v.x(), -1.0, 1.0)) + offsets[2] * kRadiansPerDegree;
+  const double psi = std::atan2(v.z(), v.y()) + offsets[3] * kRadiansPerDegree;
   p.stj_direction =
       Eigen::Vector3d(std::sin(e), std::cos(e) * std::cos(psi), std::cos(e) * std::sin(psi));
   return p;
@@ -150,7 +150,7 @@ OrientationRanges foot_orientation_ranges(const AnkleModel& model,
     const RollPitchYaw r = model.foot_rpy_deg({x(0), x(1)});
     return Eigen::Vector3d(r.roll, r.pitch, r.yaw);
   };
-  const std::array<ValueRange, 3> r =
+  const std::array<Interval, 3> r =
       box_extremes(f, input_box(model.parameters(), options.input_step_deg), options.refine,
                    options.refine_tolerance_deg);
   return OrientationRanges{r[0], r[1], r[2]};

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_design.hpp"
 
 #include <algorithm>
@@ -11,7 +12,6 @@ namespace arcid {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 std::vector<double> grid(const Interval& range, double step) {
   // The +1e-9 keeps an end that is a whole number of steps away despite rounding.
@@ -23,7 +23,7 @@ std::vector<double> grid(const Interval& range, double step) {
 }
 
 double det_jq(const RobotGeometry& g, double dp_deg, double ie_deg) {
-  return robot_state(g, Eigen::Vector2d(dp_deg * kDegree, ie_deg * kDegree))
+  return robot_state(g, Eigen::Vector2d(dp_deg * kRadiansPerDegree, ie_deg * kRadiansPerDegree))
       .constrained_jacobian.determinant();
 }
 
@@ -82,7 +82,7 @@ DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& o
       bool positive = false, negative = false;
       for (double a : dp) {
         for (double e : ie) {
-          const RobotState s = robot_state(gs, Eigen::Vector2d(a * kDegree, e * kDegree));
+          const RobotState s = robot_state(gs, Eigen::Vector2d(a * kRadiansPerDegree, e * kRadiansPerDegree));
           const SeedModeBounds seed = seed_mode_bounds(kinetostatic_matrix(s.inverse_jacobian));
           const ConstrainedBounds cb = constrained_bounds(s);
           const DesignPose pose{a, e, d1, d2};

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
 
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace arcid {
 
 namespace {
-constexpr double kDegree = std::numbers::pi / 180.0;
 }  // namespace
 
 std::string_view to_string(StjReading reading) {
@@ -29,8 +29,8 @@ std::optional<StjReading> stj_reading_from_string(std::string_view text) {
 }
 
 Eigen::Vector3d stj_direction(StjReading reading, double deg_xz, double deg_xy) {
-  const double xz = deg_xz * kDegree;  // the y component's angle
-  const double xy = deg_xy * kDegree;  // the z component's angle
+  const double xz = deg_xz * kRadiansPerDegree;  // the y component's angle
+  const double xy = deg_xy * kRadiansPerDegree;  // the z component's angle
   switch (reading) {
     case StjReading::literal: {
       // Angle with a plane = asin of the component along its normal.

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_kinematics.hpp"
 
 #include <Eigen/LU>
@@ -12,7 +13,6 @@ namespace arcid {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 Transform3 translation(const Eigen::Vector3d& p) {
   Transform3 T = Transform3::Identity();
@@ -113,10 +113,10 @@ NewtonResult newton(const RobotGeometry& g, const Eigen::Vector2d& lengths, Eige
 }
 
 bool inside(const RobotWorkspace& w, const Eigen::Vector2d& q, double margin) {
-  return q(0) >= w.theta_dp_deg.lo * kDegree - margin &&
-         q(0) <= w.theta_dp_deg.hi * kDegree + margin &&
-         q(1) >= w.theta_ie_deg.lo * kDegree - margin &&
-         q(1) <= w.theta_ie_deg.hi * kDegree + margin;
+  return q(0) >= w.theta_dp_deg.lo * kRadiansPerDegree - margin &&
+         q(0) <= w.theta_dp_deg.hi * kRadiansPerDegree + margin &&
+         q(1) >= w.theta_ie_deg.lo * kRadiansPerDegree - margin &&
+         q(1) <= w.theta_ie_deg.hi * kRadiansPerDegree + margin;
 }
 
 }  // namespace
@@ -136,8 +136,8 @@ ForwardSolution solve_forward(const RobotGeometry& g, const Eigen::Vector2d& len
       const double u = o.grid_starts == 1 ? 0.5 : static_cast<double>(i) / (o.grid_starts - 1);
       const double v = o.grid_starts == 1 ? 0.5 : static_cast<double>(j) / (o.grid_starts - 1);
       starts.emplace_back(
-          kDegree * (w.theta_dp_deg.lo + u * (w.theta_dp_deg.hi - w.theta_dp_deg.lo)),
-          kDegree * (w.theta_ie_deg.lo + v * (w.theta_ie_deg.hi - w.theta_ie_deg.lo)));
+          kRadiansPerDegree * (w.theta_dp_deg.lo + u * (w.theta_dp_deg.hi - w.theta_dp_deg.lo)),
+          kRadiansPerDegree * (w.theta_ie_deg.lo + v * (w.theta_ie_deg.hi - w.theta_ie_deg.lo)));
     }
   }
   std::vector<NewtonResult> found;
@@ -166,6 +166,7 @@ ForwardSolution solve_forward(const RobotGeometry& g, const Eigen::Vector2d& len
     }
   }
   out.q = found[best].q;
+  out.output_written = true;
   out.iterations = found[best].iterations;
   out.residual = found[best].residual;
   if (found.size() > 1) {

@@ -1,3 +1,4 @@
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_trajectory.hpp"
 
 #include <algorithm>
@@ -11,7 +12,6 @@ namespace arcid {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 // A cap that keeps the sample count an int and the memory use sane (~1 GB).
 constexpr double kMaxSamples = 1e7;
 
@@ -42,6 +42,8 @@ std::string_view to_string(TrajectoryStatus status) {
       return "outside_workspace";
     case TrajectoryStatus::too_fast:
       return "too_fast";
+    case TrajectoryStatus::not_run:
+      return "not_run";
   }
   return "unknown";
 }
@@ -78,9 +80,9 @@ RobotTrajectory robot_trajectory(const RobotGeometry& g, const Exercise& e, cons
     TrajectorySample s;
     s.time = k / e.sample_rate;
     s.angles_deg = Eigen::Vector2d(value_deg(e.dp, s.time), value_deg(e.ie, s.time));
-    const Eigen::Vector2d q = s.angles_deg * kDegree;
+    const Eigen::Vector2d q = s.angles_deg * kRadiansPerDegree;
     const Eigen::Vector2d qdot =
-        Eigen::Vector2d(rate_deg(e.dp, s.time), rate_deg(e.ie, s.time)) * kDegree;
+        Eigen::Vector2d(rate_deg(e.dp, s.time), rate_deg(e.ie, s.time)) * kRadiansPerDegree;
     const RobotState state = robot_state(g, q);
     s.angular_velocity = (state.passive_twists.bottomRows<3>() * qdot).norm();
     s.leg_lengths = state.leg_lengths;
@@ -106,6 +108,7 @@ RobotTrajectory robot_trajectory(const RobotGeometry& g, const Exercise& e, cons
   }
   out.samples = std::move(samples);
   out.status = TrajectoryStatus::ok;
+  out.output_written = true;
   out.message = out.crosses_singular_curve
                     ? "computed; the exercise crosses the singular curve det J_q = 0"
                     : "computed";

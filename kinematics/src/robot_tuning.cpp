@@ -51,6 +51,8 @@ std::string_view to_string(TuningStatus status) {
       return "degenerate_axes";
     case TuningStatus::non_finite_input:
       return "non_finite_input";
+    case TuningStatus::not_run:
+      return "not_run";
   }
   return "unknown";
 }
@@ -141,6 +143,7 @@ RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient, const
   t.d2 = o.clamp_to_ranges ? std::clamp(t.d2_exact, g.d2_range.lo, g.d2_range.hi) : t.d2_exact;
   const bool clamped = t.d1 != t.d1_exact || t.d2 != t.d2_exact;
   t.status = clamped ? TuningStatus::clamped : TuningStatus::ok;
+  t.output_written = true;
   t.message = clamped ? "a setting was outside its adjustable range and was clamped"
                       : "settings inside the adjustable ranges";
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "arcid/core/units.hpp"
 #include "arcid/fitters/axis.hpp"
 #include "arcid/kinematics/transform.hpp"
 #include "arcs.hpp"
@@ -20,7 +21,6 @@ namespace arcid {
 namespace {
 
 using std::numbers::pi;
-constexpr double kDeg = pi / 180.0;
 
 // Noiseless arcs of ~100 mm about axes ~200 mm from the origin: rounding ~1e-13 mm, amplified by
 // the 40° arc's conditioning (~(2/α)² ≈ 10) and by the D-H construction (feet of common normals:
@@ -66,8 +66,8 @@ Chain2R ankle_like_chain() {
   Chain2R c;
   c.world_T_base = Eigen::Translation3d(120.0, -80.0, 200.0) *
                    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -1).normalized());
-  c.row0 = {10.4 * kDeg, 152.0, 56.24, 60.22 * kDeg};
-  c.row1 = {-77.3 * kDeg, 8.44, 68.0, 0.0};
+  c.row0 = {10.4 * kRadiansPerDegree, 152.0, 56.24, 60.22 * kRadiansPerDegree};
+  c.row1 = {-77.3 * kRadiansPerDegree, 8.44, 68.0, 0.0};
   return canonical(c);
 }
 
@@ -97,8 +97,8 @@ TEST(AxisFromCircle, DirectionFollowsTheMotionByTheRightHandRule) {
 
 TEST(IdentifyTwoAxes, RecoversTheDhParametersOfA2RChain) {
   const Chain2R truth = ankle_like_chain();
-  const Eigen::Matrix3Xd dp = truth.arc(true, -40 * kDeg, 30 * kDeg, 66);
-  const Eigen::Matrix3Xd ie = truth.arc(false, -20 * kDeg, 20 * kDeg, 41);
+  const Eigen::Matrix3Xd dp = truth.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66);
+  const Eigen::Matrix3Xd ie = truth.arc(false, -20 * kRadiansPerDegree, 20 * kRadiansPerDegree, 41);
   for (const char* circle : {"geometric3d", "constrained", "projected:hyper"}) {
     SCOPED_TRACE(circle);
     const TwoAxisIdentification id =
@@ -120,7 +120,7 @@ TEST(IdentifyTwoAxes, RecoversTheDhParametersOfA2RChain) {
     EXPECT_LT(id.uaj.noise_sigma, 1e-10);
     EXPECT_LT(id.distance_sd, 1e-9);
     // The identified chain reproduces both arcs.
-    for (const double q : {-30 * kDeg, 0.0, 25 * kDeg}) {
+    for (const double q : {-30 * kRadiansPerDegree, 0.0, 25 * kRadiansPerDegree}) {
       DhParameters r0 = id.dh[0], r1 = id.dh[1];
       r0.theta += q;
       r1.theta += q / 2;
@@ -136,7 +136,7 @@ TEST(IdentifyTwoAxes, IntersectingAxes) {
   c.row0.a = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66), c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::intersecting);
   EXPECT_NEAR(id.distance, 0.0, kLength);
@@ -149,7 +149,7 @@ TEST(IdentifyTwoAxes, ParallelAxes) {
   c.row0.alpha = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66), c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::parallel);
   EXPECT_NEAR(id.angle, 0.0, kAngle);
@@ -176,8 +176,8 @@ TEST(IdentifyTwoAxes, FailedArcIsReported) {
 // a ±20% band is a >5σ check that still catches a wrong factor (e.g. √2, or σ² for σ).
 TEST(IdentifyTwoAxes, UncertaintyMatchesMonteCarlo) {
   const Chain2R c = ankle_like_chain();
-  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 66);
-  const Eigen::Matrix3Xd ie = c.arc(false, -20 * kDeg, 20 * kDeg, 41);
+  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66);
+  const Eigen::Matrix3Xd ie = c.arc(false, -20 * kRadiansPerDegree, 20 * kRadiansPerDegree, 41);
   const double sigma = 0.4;  // mm (KINEMATICS.md §4.2, the digitizer reading)
   const std::uint64_t seed = test::seed_for("UncertaintyMatchesMonteCarlo");
   constexpr int kTrials = 400;

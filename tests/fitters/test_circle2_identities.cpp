@@ -126,12 +126,12 @@ TEST(Circle2Identities, GeometricFitsConvergeToTheSameMinimum) {
     const bool lm_by_cost =
         lm.summary.message == "converged (no step decreases F in floating point)";
     ASSERT_TRUE(lm.summary.message == "converged (gradient)" || lm_by_cost) << lm.summary.message;
-    LmOptions lm_kasa_start;
+    Circle2LmOptions lm_kasa_start;
     lm_kasa_start.start = Circle2Start::kasa;
-    LandauOptions fast;
+    Circle2LandauOptions fast;
     fast.accelerated = true;
-    TrustRegionOptions dogleg;
-    dogleg.strategy = TrustRegionOptions::Strategy::dogleg;
+    Circle2TrustRegionOptions dogleg;
+    dogleg.strategy = Circle2TrustRegionOptions::Strategy::dogleg;
     std::vector<std::pair<std::string, Circle2Fit>> others{
         {"lm from kasa", fit_circle_lm(p, lm_kasa_start)},
         {"trust-region", fit_circle_trust_region(p)},
@@ -177,7 +177,7 @@ TEST(Circle2Identities, AcceleratedLandauTakesFarFewerPasses) {
   const Eigen::Matrix2Xd p =
       test::add_noise(test::arc_points(Circle2{{1, 2}, 1.0}, 0.3, pi / 3, 20), 0.05,
                       test::seed_for("landau-passes"));
-  LandauOptions fast;
+  Circle2LandauOptions fast;
   fast.accelerated = true;
   const Circle2Fit plain = fit_circle_landau(p);
   const Circle2Fit accelerated = fit_circle_landau(p, fast);
@@ -191,11 +191,11 @@ TEST(Circle2Identities, IterationCapGivesMaxIterationsWithAnEstimate) {
   const Eigen::Matrix2Xd p =
       test::add_noise(test::arc_points(Circle2{{1, 2}, 1.0}, 0.3, pi / 3, 20), 0.05,
                       test::seed_for("iteration-cap"));
-  LandauOptions landau;
+  Circle2LandauOptions landau;
   landau.max_iterations = 5;
-  LmOptions lm;
+  Circle2LmOptions lm;
   lm.max_iterations = 1;
-  TrustRegionOptions tr;
+  Circle2TrustRegionOptions tr;
   tr.max_iterations = 1;
   for (const Circle2Fit& fit :
        {fit_circle_landau(p, landau), fit_circle_lm(p, lm), fit_circle_trust_region(p, tr)}) {
@@ -215,11 +215,11 @@ TEST(Circle2Identities, RunawayFromTheWrongSideIsNeverOk) {
       2, -1.001, -1.001, 0.001, 0.001;
   for (const Circle2Start start :
        {Circle2Start::hyper, Circle2Start::taubin, Circle2Start::pratt, Circle2Start::kasa}) {
-    LmOptions lm;
+    Circle2LmOptions lm;
     lm.start = start;
-    TrustRegionOptions tr;
+    Circle2TrustRegionOptions tr;
     tr.start = start;
-    LandauOptions landau;
+    Circle2LandauOptions landau;
     landau.start = start;
     landau.accelerated = true;
     for (const Circle2Fit& fit :
@@ -233,7 +233,7 @@ TEST(Circle2Identities, RunawayFromTheWrongSideIsNeverOk) {
 TEST(Circle2Identities, ThomasRawPowerSumsLoseAccuracyFarFromTheOrigin) {
   const Circle2 truth{{1e5, -1e5}, 1.0};
   const Eigen::Matrix2Xd p = test::arc_points(truth, 0.0, 2 * pi * 39 / 40, 40);
-  ThomasOptions raw;
+  Circle2ThomasOptions raw;
   raw.raw_power_sums = true;
   const Circle2Fit centred = fit_circle_thomas(p);
   const Circle2Fit uncentred = fit_circle_thomas(p, raw);
@@ -258,7 +258,7 @@ TEST(Circle2Identities, KarimakiCorrectionMovesTowardsPratt) {
   // the fit much closer to Pratt's than the uncorrected closed form is.
   for (const auto& [name, p] : noisy_cases()) {
     SCOPED_TRACE(name);
-    KarimakiOptions uncorrected;
+    Circle2KarimakiOptions uncorrected;
     uncorrected.correction = false;
     const Circle2Fit pratt = fit_circle_pratt(p);
     const Circle2Fit corrected = fit_circle_karimaki(p);

@@ -37,22 +37,22 @@ struct Variant {
 std::vector<Variant> variants() {
   std::vector<Variant> v;
   v.push_back({"riemann weighted", [](Points2 p) {
-                 RiemannOptions o;
+                 Circle2RiemannOptions o;
                  o.weighted = true;
                  return fit_circle_riemann(p, o);
                }});
   v.push_back({"riemann scale 4", [](Points2 p) {
-                 RiemannOptions o;
+                 Circle2RiemannOptions o;
                  o.mean_square_radius = 4.0;
                  return fit_circle_riemann(p, o);
                }});
   v.push_back({"karimaki uncorrected", [](Points2 p) {
-                 KarimakiOptions o;
+                 Circle2KarimakiOptions o;
                  o.correction = false;
                  return fit_circle_karimaki(p, o);
                }});
   v.push_back({"landau accelerated", [](Points2 p) {
-                 LandauOptions o;
+                 Circle2LandauOptions o;
                  o.accelerated = true;
                  return fit_circle_landau(p, o);
                }});
@@ -61,19 +61,19 @@ std::vector<Variant> variants() {
                           : start == Circle2Start::kasa ? "kasa"
                                                         : "pratt";
     v.push_back({"lm from " + s, [start](Points2 p) {
-                   LmOptions o;
+                   Circle2LmOptions o;
                    o.start = start;
                    return fit_circle_lm(p, o);
                  }});
     v.push_back({"landau from " + s, [start](Points2 p) {
-                   LandauOptions o;
+                   Circle2LandauOptions o;
                    o.start = start;
                    return fit_circle_landau(p, o);
                  }});
   }
   v.push_back({"trust-region dogleg", [](Points2 p) {
-                 TrustRegionOptions o;
-                 o.strategy = TrustRegionOptions::Strategy::dogleg;
+                 Circle2TrustRegionOptions o;
+                 o.strategy = Circle2TrustRegionOptions::Strategy::dogleg;
                  return fit_circle_trust_region(p, o);
                }});
   return v;
@@ -118,7 +118,7 @@ TEST(Circle2Options, ThomasRawPowerSumsAreExactNearTheOrigin) {
   // Near the origin the raw sums are as good as centred ones: the option changes conditioning,
   // not the estimator.
   const Circle2 truth{{0.5, -0.25}, 2.0};
-  ThomasOptions raw;
+  Circle2ThomasOptions raw;
   raw.raw_power_sums = true;
   expect_circle(fit_circle_thomas(test::arc_points(truth, 0.3, 2.0, 20), raw), truth, kExact);
   const Eigen::Matrix2Xd noisy =
@@ -154,7 +154,7 @@ TEST(Circle2Options, WeightedRiemannIsTheSwflAlgebraicFit) {
   const double r = std::sqrt(a.segment<2>(1).squaredNorm() - 4.0 * a[0] * a[3]) / (2.0 * a[0]);
   const Circle2 expected{norm.unapply(centre / k), std::abs(r) / k * norm.scale};
 
-  RiemannOptions weighted;
+  Circle2RiemannOptions weighted;
   weighted.weighted = true;
   // Two different eigen-solvers on O(1) matrices: rounding, amplified by the arc's conditioning.
   expect_circle(fit_circle_riemann(p, weighted), expected, 1e-9);
@@ -166,7 +166,7 @@ TEST(Circle2Options, RiemannDependsOnTheSphereScale) {
   // fixed option, because the data are normalized first: VariantsAreEquivariant.)
   const Eigen::Matrix2Xd p = test::add_noise(
       test::arc_points(Circle2{{0.0, 0.0}, 1.0}, 0.0, pi / 2, 20), 0.05, test::seed_for("scale"));
-  RiemannOptions big;
+  Circle2RiemannOptions big;
   big.mean_square_radius = 4.0;
   const Circle2Fit a = fit_circle_riemann(p), b = fit_circle_riemann(p, big);
   ASSERT_TRUE(a.summary.ok() && b.summary.ok());
@@ -175,7 +175,7 @@ TEST(Circle2Options, RiemannDependsOnTheSphereScale) {
 }
 
 TEST(Circle2Options, InvalidRiemannScaleIsAStatus) {
-  RiemannOptions bad;
+  Circle2RiemannOptions bad;
   bad.mean_square_radius = 0.0;
   const Circle2Fit fit = fit_circle_riemann(test::arc_points(Circle2{{0, 0}, 1}, 0, 2, 10), bad);
   EXPECT_EQ(fit.summary.status, FitStatus::numerical_failure);

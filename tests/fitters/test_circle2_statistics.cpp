@@ -122,7 +122,7 @@ TEST(Circle2Statistics, KarimakiCovarianceEqualsKcrOnExactData) {
   // mapped to (a, b, R) must be σ²(JᵀJ)⁻¹ exactly (up to the rounding of two 3×3 inversions of
   // a matrix whose condition grows like α⁻⁴ on short arcs: 1e-8 relative).
   const double sigma = 0.01;
-  KarimakiOptions options;
+  Circle2KarimakiOptions options;
   options.noise_sigma = sigma;
   for (const double span : {2 * pi * 29 / 30, 2.0, pi / 3}) {
     SCOPED_TRACE("span " + std::to_string(span));
@@ -146,7 +146,7 @@ TEST(Circle2Statistics, KarimakiCovarianceMatchesMonteCarloSpread) {
   const int n = 30, trials = 2000;
   const double sigma = 1e-3;
   const Eigen::Matrix2Xd exact = test::arc_points(truth, 0.3, 2 * pi / 3, n);
-  KarimakiOptions given;
+  Circle2KarimakiOptions given;
   given.noise_sigma = sigma;
   const KarimakiFit reference = fit_circle_karimaki_with_covariance(exact, given);
   ASSERT_EQ(reference.fit.summary.status, FitStatus::ok);

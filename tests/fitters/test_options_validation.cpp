@@ -59,23 +59,23 @@ void expect_invalid_circle(const Circle2Fit& fit, const std::string& what) {
 }
 
 TEST(OptionsValidation, DefaultsAreValid) {
-  EXPECT_FALSE(HyperOptions{}.validate());
-  EXPECT_FALSE(KasaOptions{}.validate());
-  EXPECT_FALSE(KarimakiOptions{}.validate());
-  EXPECT_FALSE(LandauOptions{}.validate());
-  EXPECT_FALSE(PrattOptions{}.validate());
-  EXPECT_FALSE(RiemannOptions{}.validate());
-  EXPECT_FALSE(LmOptions{}.validate());
-  EXPECT_FALSE(TrustRegionOptions{}.validate());
-  EXPECT_FALSE(ChernovLesortOptions{}.validate());
-  EXPECT_FALSE(ThomasOptions{}.validate());
-  EXPECT_FALSE(TaubinOptions{}.validate());
+  EXPECT_FALSE(Circle2HyperOptions{}.validate());
+  EXPECT_FALSE(Circle2KasaOptions{}.validate());
+  EXPECT_FALSE(Circle2KarimakiOptions{}.validate());
+  EXPECT_FALSE(Circle2LandauOptions{}.validate());
+  EXPECT_FALSE(Circle2PrattOptions{}.validate());
+  EXPECT_FALSE(Circle2RiemannOptions{}.validate());
+  EXPECT_FALSE(Circle2LmOptions{}.validate());
+  EXPECT_FALSE(Circle2TrustRegionOptions{}.validate());
+  EXPECT_FALSE(Circle2ChernovLesortOptions{}.validate());
+  EXPECT_FALSE(Circle2ThomasOptions{}.validate());
+  EXPECT_FALSE(Circle2TaubinOptions{}.validate());
   EXPECT_FALSE(PlaneSvdOptions{}.validate());
   EXPECT_FALSE(PlaneLmOptions{}.validate());
   EXPECT_FALSE(PlaneTsvdGnOptions{}.validate());
-  EXPECT_FALSE(ConstrainedCircle3Options{}.validate());
-  EXPECT_FALSE(ProjectedCircle3Options{}.validate());
-  EXPECT_FALSE(Geometric3dOptions{}.validate());
+  EXPECT_FALSE(Circle3ConstrainedOptions{}.validate());
+  EXPECT_FALSE(Circle3ProjectedOptions{}.validate());
+  EXPECT_FALSE(Circle3Geometric3dOptions{}.validate());
   EXPECT_FALSE(TwoAxisOptions{}.validate());
 }
 
@@ -118,11 +118,11 @@ TEST(OptionsValidation, NonFiniteOrNegativeTolerancesAreInvalid) {
 TEST(OptionsValidation, AlgebraicFitParametersAreChecked) {
   const Eigen::Matrix2Xd p = arc();
   for (const double sigma : {0.0, -0.1, inf}) {
-    KarimakiOptions o;
+    Circle2KarimakiOptions o;
     o.noise_sigma = sigma;
     expect_invalid_circle(fit_circle_karimaki(p, o), "karimaki noise_sigma");
   }
-  KarimakiOptions given;
+  Circle2KarimakiOptions given;
   given.noise_sigma = 0.01;
   EXPECT_TRUE(fit_circle_karimaki(p, given).summary.ok());
   for (const double z : {0.0, -1.0, nan, inf}) {

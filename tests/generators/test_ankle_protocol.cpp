@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 #include "arcs.hpp"
 #include "eigen_assert.hpp"
@@ -10,7 +11,6 @@
 namespace arcid::gen {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kExact = 1e-9;  // mm: FK of points ≤ 600 mm from the origin
 
 // Distance of each point from the circle (in-plane and out-of-plane parts combined).
@@ -33,9 +33,9 @@ TEST(AnkleProtocol, SimulatedProtocolGroundTruth) {
   ASSERT_EQ(trial.dp.points.cols(), 66);
   ASSERT_EQ(trial.ie.points.cols(), 41);
   // linspace(−40, 30, 66) and −20..20° in 1° steps.
-  ARCID_EXPECT_NEAR(trial.dp.true_angles, Eigen::VectorXd::LinSpaced(66, -40, 30) * kRadPerDeg,
+  ARCID_EXPECT_NEAR(trial.dp.true_angles, Eigen::VectorXd::LinSpaced(66, -40, 30) * kRadiansPerDegree,
                     1e-15);
-  EXPECT_NEAR(trial.ie.true_angles(1) - trial.ie.true_angles(0), kRadPerDeg, 1e-15);
+  EXPECT_NEAR(trial.ie.true_angles(1) - trial.ie.true_angles(0), kRadiansPerDegree, 1e-15);
   // Each arc is a circle about its true axis.
   EXPECT_LE(max_circle_distance(trial.dp.points, trial.dp.truth), kExact);
   EXPECT_LE(max_circle_distance(trial.ie.points, trial.ie.truth), kExact);
@@ -96,7 +96,7 @@ TEST(AnkleProtocol, NoiseIsAddedWithTheModelsSigmaAndIsReproducible) {
 
 TEST(AnkleProtocol, InvalidSpecGivesNaN) {
   AnkleProtocolSpec spec;
-  spec.ie_range.max = kNaN;
+  spec.ie_range.hi = kNaN;
   EXPECT_FALSE(validate(spec).empty());
   Engine engine(1);
   const AnkleTrial trial = make_ankle_trial(AnkleModel{}, spec, NoiseModel::none(), engine);

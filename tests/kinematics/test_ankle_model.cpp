@@ -5,17 +5,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle_model.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // Chains of 4×4 products with lengths ≤ 600 mm: rounding stays far below 1e-9 mm / rad.
 constexpr double kTight = 1e-9;
 
-double deg(double rad) { return rad / kRadPerDeg; }
+double deg(double rad) { return rad / kRadiansPerDegree; }
 
 TEST(AnkleModel, AnglesBetweenAxesMatchTheSeed) {
   const AnkleModel model;
@@ -61,15 +61,15 @@ TEST(AnkleModel, ChainEqualsRotationsAboutTheAxes) {
     const AnkleModel model(p);
     for (const AnkleAngles a :
          {AnkleAngles{-40, -20}, AnkleAngles{30, 20}, AnkleAngles{12.5, -7}}) {
-      const Transform3 expected = rotation_about_line(model.uaj(), a.dp_deg * kRadPerDeg) *
-                                  rotation_about_line(model.stj(0), a.ie_deg * kRadPerDeg) *
+      const Transform3 expected = rotation_about_line(model.uaj(), a.dp_deg * kRadiansPerDegree) *
+                                  rotation_about_line(model.stj(0), a.ie_deg * kRadiansPerDegree) *
                                   model.shank_T_foot({});
       ARCID_EXPECT_NEAR(model.shank_T_foot(a).matrix(), expected.matrix(), kTight);
-      const Eigen::Vector2d q(a.dp_deg * kRadPerDeg, a.ie_deg * kRadPerDeg);
+      const Eigen::Vector2d q(a.dp_deg * kRadiansPerDegree, a.ie_deg * kRadiansPerDegree);
       ARCID_EXPECT_NEAR(forward_kinematics(standard_to_modified(model.dh_chain()), q).matrix(),
                         expected.matrix(), kTight);
       // The talus carries the STJ: at θdp it is the standing STJ turned about the UAJ.
-      const Transform3 turn = rotation_about_line(model.uaj(), a.dp_deg * kRadPerDeg);
+      const Transform3 turn = rotation_about_line(model.uaj(), a.dp_deg * kRadiansPerDegree);
       const Axis3 stj = model.stj(a.dp_deg);
       ARCID_EXPECT_NEAR(stj.direction, turn.linear() * model.stj(0).direction, kTight);
       const Eigen::Vector3d w = stj.point - turn * model.stj(0).point;
@@ -175,7 +175,7 @@ TEST(AnkleModel, LeftFootIsTheMirrorImageOfTheRight) {
 TEST(AnkleModel, UajToStjRowIsTheChainRowAtThePose) {
   const AnkleModel model;
   const DhParameters row = model.uaj_to_stj(10.0);
-  EXPECT_NEAR(row.theta, model.dh_chain().links[1].parameters.theta + 10.0 * kRadPerDeg, kTight);
+  EXPECT_NEAR(row.theta, model.dh_chain().links[1].parameters.theta + 10.0 * kRadiansPerDegree, kTight);
   // a is the common-normal distance of the two axis lines; α their signed angle.
   const CommonNormal cn = common_normal(model.uaj(), model.stj(10.0));
   EXPECT_NEAR(row.a, cn.distance, kTight);

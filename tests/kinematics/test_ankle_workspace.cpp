@@ -4,24 +4,24 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle_workspace.hpp"
 
 namespace arcid {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The compass search stops at steps of 1e-6°; near an extreme on a smooth function the value
 // is then within ~1e-6 of the optimum (first order on the boundary, second order inside).
 constexpr double kRefined = 1e-5;
 
 void expect_ranges_near(const PositionRanges& a, const PositionRanges& b, double tol) {
-  EXPECT_NEAR(a.x.min, b.x.min, tol);
-  EXPECT_NEAR(a.x.max, b.x.max, tol);
-  EXPECT_NEAR(a.y.min, b.y.min, tol);
-  EXPECT_NEAR(a.y.max, b.y.max, tol);
-  EXPECT_NEAR(a.z.min, b.z.min, tol);
-  EXPECT_NEAR(a.z.max, b.z.max, tol);
+  EXPECT_NEAR(a.x.lo, b.x.lo, tol);
+  EXPECT_NEAR(a.x.hi, b.x.hi, tol);
+  EXPECT_NEAR(a.y.lo, b.y.lo, tol);
+  EXPECT_NEAR(a.y.hi, b.y.hi, tol);
+  EXPECT_NEAR(a.z.lo, b.z.lo, tol);
+  EXPECT_NEAR(a.z.hi, b.z.hi, tol);
 }
 
 TEST(AnkleWorkspace, Table1WithinTheStatedTolerance) {
@@ -34,12 +34,12 @@ TEST(AnkleWorkspace, Table2WithinItsRounding) {
   // KINEMATICS.md 1.2: model − Table 2 ≤ 0.005° (the table has two decimals).
   const OrientationRanges t2 = foot_orientation_ranges(AnkleModel{});
   const OrientationRanges s = seed_ankle_workspace().table2;
-  EXPECT_NEAR(t2.roll.min, s.roll.min, 0.005);
-  EXPECT_NEAR(t2.roll.max, s.roll.max, 0.005);
-  EXPECT_NEAR(t2.pitch.min, s.pitch.min, 0.005);
-  EXPECT_NEAR(t2.pitch.max, s.pitch.max, 0.005);
-  EXPECT_NEAR(t2.yaw.min, s.yaw.min, 0.005);
-  EXPECT_NEAR(t2.yaw.max, s.yaw.max, 0.005);
+  EXPECT_NEAR(t2.roll.lo, s.roll.lo, 0.005);
+  EXPECT_NEAR(t2.roll.hi, s.roll.hi, 0.005);
+  EXPECT_NEAR(t2.pitch.lo, s.pitch.lo, 0.005);
+  EXPECT_NEAR(t2.pitch.hi, s.pitch.hi, 0.005);
+  EXPECT_NEAR(t2.yaw.lo, s.yaw.lo, 0.005);
+  EXPECT_NEAR(t2.yaw.hi, s.yaw.hi, 0.005);
 }
 
 TEST(AnkleWorkspace, RefinementFromACoarseGridFindsTheFineGridExtremes) {
@@ -54,8 +54,8 @@ TEST(AnkleWorkspace, RefinementFromACoarseGridFindsTheFineGridExtremes) {
   // Z extremes are not at corners of the input box), so the refinement did the work.
   const PositionRanges rough = pf_position_ranges(model, coarse_unrefined);
   const double missed =
-      std::max({rough.x.min - fine.x.min, fine.x.max - rough.x.max, rough.y.min - fine.y.min,
-                fine.y.max - rough.y.max, rough.z.min - fine.z.min, fine.z.max - rough.z.max});
+      std::max({rough.x.lo - fine.x.lo, fine.x.hi - rough.x.hi, rough.y.lo - fine.y.lo,
+                fine.y.hi - rough.y.hi, rough.z.lo - fine.z.lo, fine.z.hi - rough.z.hi});
   EXPECT_GT(missed, 100 * kRefined);
 }
 
@@ -65,7 +65,7 @@ TEST(AnkleWorkspace, PerturbAxesMovesTheAnatomicalAngles) {
   EXPECT_LT((same.uaj_direction - nominal.uaj_direction).norm(), 1e-15);
   EXPECT_LT((same.stj_direction - nominal.stj_direction).norm(), 1e-15);
   const AnkleParameters moved = perturb_axes(nominal, {3, 0, -5, 0});
-  const auto tilt = [](const Eigen::Vector3d& u) { return std::asin(u.x()) / kRadPerDeg; };
+  const auto tilt = [](const Eigen::Vector3d& u) { return std::asin(u.x()) / kRadiansPerDegree; };
   EXPECT_NEAR(tilt(moved.uaj_direction) - tilt(nominal.uaj_direction), 3.0, 1e-12);
   EXPECT_NEAR(tilt(moved.stj_direction) - tilt(nominal.stj_direction), -5.0, 1e-12);
   EXPECT_NEAR(moved.uaj_direction.norm(), 1.0, 1e-15);
@@ -78,13 +78,13 @@ TEST(AnkleWorkspace, Table3ContainsTable1AndCollapsesToItWithoutUncertainty) {
   const AnkleParameters nominal = AnkleParameters::dul_johnson();
   const PositionRanges t1 = pf_position_ranges(AnkleModel(nominal));
   const PositionRanges t3 = extended_pf_position_ranges(nominal);
-  EXPECT_LE(t3.x.min, t1.x.min);
-  EXPECT_GE(t3.x.max, t1.x.max);
-  EXPECT_LE(t3.y.min, t1.y.min);
-  EXPECT_GE(t3.y.max, t1.y.max);
-  EXPECT_LE(t3.z.min, t1.z.min);
-  EXPECT_GE(t3.z.max, t1.z.max);
-  EXPECT_GT(t3.y.max - t3.y.min, t1.y.max - t1.y.min + 1.0);  // the uncertainty matters
+  EXPECT_LE(t3.x.lo, t1.x.lo);
+  EXPECT_GE(t3.x.hi, t1.x.hi);
+  EXPECT_LE(t3.y.lo, t1.y.lo);
+  EXPECT_GE(t3.y.hi, t1.y.hi);
+  EXPECT_LE(t3.z.lo, t1.z.lo);
+  EXPECT_GE(t3.z.hi, t1.z.hi);
+  EXPECT_GT(t3.y.hi - t3.y.lo, t1.y.hi - t1.y.lo + 1.0);  // the uncertainty matters
   WorkspaceOptions none;
   none.uncertainty = AnkleUncertainty::isman_inman(0.0);
   expect_ranges_near(extended_pf_position_ranges(nominal, none), t1, kRefined);
@@ -94,19 +94,19 @@ TEST(AnkleWorkspace, SeedTable3IsOutsideAnyAxisDirectionUncertainty) {
   // With a point of each axis fixed, P_f moves at most by the two chords
   // 2·r·sin(θmax/2), whatever the directions: far less than the seed's 67.6 mm.
   const AnkleParameters p = AnkleParameters::dul_johnson();
-  const double bound = 2 * p.uaj_point_from_pf.norm() * std::sin(40.0 / 2 * kRadPerDeg) +
-                       2 * p.stj_point_from_pf.norm() * std::sin(20.0 / 2 * kRadPerDeg);
+  const double bound = 2 * p.uaj_point_from_pf.norm() * std::sin(40.0 / 2 * kRadiansPerDegree) +
+                       2 * p.stj_point_from_pf.norm() * std::sin(20.0 / 2 * kRadiansPerDegree);
   EXPECT_NEAR(bound, 42.8, 0.05);
   WorkspaceOptions wide;
   wide.uncertainty = AnkleUncertainty::isman_inman(3.0);
   const PositionRanges t3 = extended_pf_position_ranges(p, wide);
-  for (double v : {t3.x.min, t3.x.max, t3.y.min, t3.y.max, t3.z.min, t3.z.max}) {
+  for (double v : {t3.x.lo, t3.x.hi, t3.y.lo, t3.y.hi, t3.z.lo, t3.z.hi}) {
     EXPECT_LE(std::abs(v), bound);
   }
   const AnkleWorkspace seed = seed_ankle_workspace();
-  EXPECT_GT(std::abs(seed.table3.x.min), bound);
+  EXPECT_GT(std::abs(seed.table3.x.lo), bound);
   // The seed's extended Y range does not contain its own nominal Y range.
-  EXPECT_GT(seed.table3.y.min, seed.table1.y.min);
+  EXPECT_GT(seed.table3.y.lo, seed.table1.y.lo);
 }
 
 TEST(AnkleWorkspace, LeftFootMirrorsTheMedialAxis) {
@@ -114,11 +114,11 @@ TEST(AnkleWorkspace, LeftFootMirrorsTheMedialAxis) {
   left.side = FootSide::left;
   const PositionRanges r = pf_position_ranges(AnkleModel{});
   const PositionRanges l = pf_position_ranges(AnkleModel(left));
-  EXPECT_NEAR(l.x.min, r.x.min, kRefined);
-  EXPECT_NEAR(l.x.max, r.x.max, kRefined);
-  EXPECT_NEAR(l.y.min, -r.y.max, kRefined);
-  EXPECT_NEAR(l.y.max, -r.y.min, kRefined);
-  EXPECT_NEAR(l.z.min, r.z.min, kRefined);
+  EXPECT_NEAR(l.x.lo, r.x.lo, kRefined);
+  EXPECT_NEAR(l.x.hi, r.x.hi, kRefined);
+  EXPECT_NEAR(l.y.lo, -r.y.hi, kRefined);
+  EXPECT_NEAR(l.y.hi, -r.y.lo, kRefined);
+  EXPECT_NEAR(l.z.lo, r.z.lo, kRefined);
 }
 
 TEST(AnkleWorkspace, AxisAngles) {

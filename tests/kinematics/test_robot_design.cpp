@@ -5,13 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_design.hpp"
 #include "arcid/kinematics/robot_jacobian.hpp"
 
 namespace arcid {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
   const DesignCheck c = run_design_check(seed_robot_geometry());
@@ -65,7 +65,7 @@ TEST(RobotDesign, LegLengthExtremesAreThoseOfTheGrid) {
   const DesignCheck c = run_design_check(g);
   const auto lengths_at = [&](const DesignPose& p) {
     return leg_lengths(with_settings(g, p.d1, p.d2),
-                       Eigen::Vector2d(p.theta_dp_deg * kDegree, p.theta_ie_deg * kDegree));
+                       Eigen::Vector2d(p.theta_dp_deg * kRadiansPerDegree, p.theta_ie_deg * kRadiansPerDegree));
   };
   EXPECT_EQ(lengths_at(c.at_shortest).minCoeff(), c.leg_length.lo);
   EXPECT_EQ(lengths_at(c.at_longest).maxCoeff(), c.leg_length.hi);
@@ -90,7 +90,7 @@ TEST(RobotDesign, SingularCurveInsideTheWorkspace) {
       const RobotGeometry gs = with_settings(g, s.d1, s.d2);
       EXPECT_LT(
           std::abs(
-              robot_state(gs, Eigen::Vector2d(dp * kDegree, 0)).constrained_jacobian.determinant()),
+              robot_state(gs, Eigen::Vector2d(dp * kRadiansPerDegree, 0)).constrained_jacobian.determinant()),
           1e-12);
       EXPECT_GT(dp, 0.0);
       EXPECT_LT(dp, 30.0);

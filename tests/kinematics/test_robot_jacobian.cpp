@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_jacobian.hpp"
 #include "arcid/kinematics/robot_kinematics.hpp"
 #include "eigen_assert.hpp"
@@ -14,16 +15,15 @@
 namespace arcid {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 // Central differences with h = 1e-6: truncation O(h²·L''') ~ 1e-12, rounding O(ε·L/h) ~ 1e-10.
 constexpr double kStep = 1e-6;
 constexpr double kFiniteDifferenceTolerance = 1e-8;
 
 const Eigen::Vector2d kPoses[] = {{0, 0},
-                                  {-40 * kDegree, -20 * kDegree},
-                                  {30 * kDegree, 20 * kDegree},
-                                  {-15 * kDegree, 10 * kDegree},
-                                  {20 * kDegree, -15 * kDegree}};
+                                  {-40 * kRadiansPerDegree, -20 * kRadiansPerDegree},
+                                  {30 * kRadiansPerDegree, 20 * kRadiansPerDegree},
+                                  {-15 * kRadiansPerDegree, 10 * kRadiansPerDegree},
+                                  {20 * kRadiansPerDegree, -15 * kRadiansPerDegree}};
 
 RobotGeometry geometry(StjReading reading, double d1, double d2) {
   RobotGeometry g = with_settings(seed_robot_geometry(), d1, d2);
@@ -177,7 +177,7 @@ TEST(RobotJacobian, DeterminantChangesSignInsideTheWorkspace) {
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     const RobotGeometry g = geometry(r, 0.0483, 0.0729);
     const double at0 = robot_state(g, {0, 0}).constrained_jacobian.determinant();
-    const double at30 = robot_state(g, {30 * kDegree, 0}).constrained_jacobian.determinant();
+    const double at30 = robot_state(g, {30 * kRadiansPerDegree, 0}).constrained_jacobian.determinant();
     EXPECT_LT(at0 * at30, 0.0) << to_string(r);
   }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/dh_chain.hpp"
 #include "arcid/kinematics/robot_geometry.hpp"
 #include "arcid/kinematics/robot_jacobian.hpp"
@@ -16,7 +17,6 @@
 namespace arcid {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 // KINEMATICS.md prints 4 decimals: half a unit of the last place.
 constexpr double kPrinted4 = 5e-5;
 // and angles to 0.01° (θ°, α) or 0.001° for the neutral offsets where 2 decimals are given.
@@ -42,8 +42,8 @@ TEST(RobotGeometry, StjDirectionsOfTheThreeReadings) {
   }
   // The literal reading's defining property: the line-plane angles are the given ones.
   const Eigen::Vector3d u = stj_direction(StjReading::literal, 23, 41);
-  EXPECT_NEAR(std::asin(u.y()), 23 * kDegree, 1e-15);
-  EXPECT_NEAR(std::asin(u.z()), 41 * kDegree, 1e-15);
+  EXPECT_NEAR(std::asin(u.y()), 23 * kRadiansPerDegree, 1e-15);
+  EXPECT_NEAR(std::asin(u.z()), 41 * kRadiansPerDegree, 1e-15);
   EXPECT_FALSE(stj_reading_from_string("Q").has_value());
 }
 
@@ -83,11 +83,11 @@ TEST(RobotChain, RowsFromTheAxisLinesMatchKinematicsTable) {
   for (const DhTableRow& t : table) {
     SCOPED_TRACE(std::string(to_string(t.reading)));
     const DhChain c = robot_chain(geometry(t.reading));
-    EXPECT_NEAR(c.links[0].parameters.theta / kDegree, t.theta1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[0].parameters.theta / kRadiansPerDegree, t.theta1_deg, kPrintedDeg);
     EXPECT_NEAR(c.links[0].parameters.d, t.d1, kPrinted4);
     EXPECT_NEAR(c.links[0].parameters.a, t.a1, kPrinted4);
-    EXPECT_NEAR(c.links[0].parameters.alpha / kDegree, t.alpha1_deg, kPrintedDeg);
-    EXPECT_NEAR(c.links[1].parameters.theta / kDegree, t.theta2_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[0].parameters.alpha / kRadiansPerDegree, t.alpha1_deg, kPrintedDeg);
+    EXPECT_NEAR(c.links[1].parameters.theta / kRadiansPerDegree, t.theta2_deg, kPrintedDeg);
     EXPECT_NEAR(c.links[1].parameters.d, t.d2, kPrinted4);
     EXPECT_NEAR(c.links[1].parameters.a, t.a2, kPrinted4);
     EXPECT_NEAR(c.links[1].parameters.alpha, 0.0, 1e-15);  // z₂ ∥ z₁
@@ -123,8 +123,8 @@ double dh_tolerance(const DhChain& chain) {
 
 TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
   boost::random::mt19937_64 engine(20261213);
-  boost::random::uniform_real_distribution<double> dp(-40 * kDegree, 30 * kDegree);
-  boost::random::uniform_real_distribution<double> ie(-20 * kDegree, 20 * kDegree);
+  boost::random::uniform_real_distribution<double> dp(-40 * kRadiansPerDegree, 30 * kRadiansPerDegree);
+  boost::random::uniform_real_distribution<double> ie(-20 * kRadiansPerDegree, 20 * kRadiansPerDegree);
   boost::random::uniform_real_distribution<double> d1(0.035, 0.056), d2(0.054, 0.093);
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     for (int trial = 0; trial < 2000; ++trial) {
@@ -186,11 +186,11 @@ TEST(RobotForwardProblem, RoundTripOverTheWorkspace) {
     int unique = 0, multiple = 0;
     for (int dp = -40; dp <= 30; dp += 5) {
       for (int ie = -20; ie <= 20; ie += 5) {
-        const Eigen::Vector2d q(dp * kDegree, ie * kDegree);
+        const Eigen::Vector2d q(dp * kRadiansPerDegree, ie * kRadiansPerDegree);
         const ConstrainedBounds cb = constrained_bounds(robot_state(g, q));
         if (cb.sigma_min < 1e-3) continue;  // on the singular curve the angles are not unique
         ForwardOptions options;
-        options.initial_guess = q + Eigen::Vector2d(0.5 * kDegree, -0.5 * kDegree);
+        options.initial_guess = q + Eigen::Vector2d(0.5 * kRadiansPerDegree, -0.5 * kRadiansPerDegree);
         const ForwardSolution s = solve_forward(g, leg_lengths(g, q), options);
         ASSERT_TRUE(s.status == RobotStatus::ok || s.status == RobotStatus::multiple_solutions)
             << to_string(s.status) << " at " << dp << ", " << ie;
@@ -209,7 +209,7 @@ TEST(RobotForwardProblem, EverySolutionReachesTheLengths) {
   // Across the fold (det J_q = 0 near θ_dp ≈ 9° at θ_ie = 0, L reading) two poses share their
   // leg lengths: each reported solution must reproduce them and be a distinct pose.
   const RobotGeometry g = seed_robot_geometry();
-  const Eigen::Vector2d q(20 * kDegree, 10 * kDegree);
+  const Eigen::Vector2d q(20 * kRadiansPerDegree, 10 * kRadiansPerDegree);
   const Eigen::Vector2d lengths = leg_lengths(g, q);
   ForwardOptions options;
   options.initial_guess = q;
@@ -232,7 +232,7 @@ TEST(RobotForwardProblem, OnTheSingularCurveTheStatusSaysSo) {
   const auto det = [&](double dp) {
     return robot_state(g, Eigen::Vector2d(dp, 0)).constrained_jacobian.determinant();
   };
-  double lo = 0.0, hi = 30 * kDegree;
+  double lo = 0.0, hi = 30 * kRadiansPerDegree;
   ASSERT_LT(det(lo) * det(hi), 0.0);
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);

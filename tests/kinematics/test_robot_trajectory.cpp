@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot_jacobian.hpp"
 #include "arcid/kinematics/robot_trajectory.hpp"
 #include "eigen_assert.hpp"
@@ -40,7 +41,7 @@ TEST(RobotTrajectory, ForcesBalanceTheAnkleTorquesAndTheDefaultCrossesTheSingula
   EXPECT_TRUE(t.crosses_singular_curve);
   EXPECT_GT(t.peak_actuator_force, 1e4);
   for (const TrajectorySample& s : t.samples) {
-    const RobotState st = robot_state(g, s.angles_deg * (std::numbers::pi / 180.0));
+    const RobotState st = robot_state(g, s.angles_deg * kRadiansPerDegree);
     const Eigen::Vector2d q = st.constrained_jacobian.transpose() * s.actuator_forces;
     // Relative to the forces: J_q is ill conditioned near the curve.
     EXPECT_NEAR(q(0), e.ankle_torques(0), 1e-9 * (1 + s.actuator_forces.norm()));

@@ -8,12 +8,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
+#include "arcid/kinematics/robot_trajectory.hpp"
 #include "arcid/kinematics/robot_tuning.hpp"
 
 namespace arcid {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 // Closed-form line crossings of O(0.1 m) coordinates: a few ulp.
 constexpr double kSettingTolerance = 1e-15;
 
@@ -62,20 +63,20 @@ TEST(RobotTuning, MisalignmentEqualsThePerturbation) {
   // Tilt the UAJ by 6° about x (through its midline point) and turn the STJ by 5° about a
   // horizontal axis through its heel point: the crossings, hence the settings, stay.
   const Transform3 tilt =
-      rotation_about_line(Axis3{own.uaj.point, Eigen::Vector3d::UnitX()}, 6 * kDegree);
+      rotation_about_line(Axis3{own.uaj.point, Eigen::Vector3d::UnitX()}, 6 * kRadiansPerDegree);
   const Eigen::Vector3d normal = own.stj.direction.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Transform3 turn = rotation_about_line(Axis3{own.stj.point, normal}, 5 * kDegree);
+  const Transform3 turn = rotation_about_line(Axis3{own.stj.point, normal}, 5 * kRadiansPerDegree);
   const RobotTuning t = tune_robot(g, PatientAxes{moved(tilt, own.uaj), moved(turn, own.stj)});
   ASSERT_EQ(t.status, TuningStatus::ok);
   EXPECT_NEAR(t.d1, 0.045, 1e-12);
   EXPECT_NEAR(t.d2, 0.080, 1e-12);
-  EXPECT_NEAR(t.uaj.angle, 6 * kDegree, 1e-12);
-  EXPECT_NEAR(t.stj.angle, 5 * kDegree, 1e-12);
+  EXPECT_NEAR(t.uaj.angle, 6 * kRadiansPerDegree, 1e-12);
+  EXPECT_NEAR(t.stj.angle, 5 * kRadiansPerDegree, 1e-12);
   // Both pairs intersect at the landmark; over ±4 cm the patient's axis strays by 4 cm·sin θ.
   EXPECT_LT(t.uaj.distance, 1e-12);
   EXPECT_LT(t.stj.distance, 1e-12);
-  EXPECT_NEAR(t.uaj.max_distance, 0.04 * std::sin(6 * kDegree), 1e-12);
-  EXPECT_NEAR(t.stj.max_distance, 0.04 * std::sin(5 * kDegree), 1e-12);
+  EXPECT_NEAR(t.uaj.max_distance, 0.04 * std::sin(6 * kRadiansPerDegree), 1e-12);
+  EXPECT_NEAR(t.stj.max_distance, 0.04 * std::sin(5 * kRadiansPerDegree), 1e-12);
 }
 
 TEST(RobotTuning, ClampsOutOfRangeSettingsAndFlagsBadAxes) {
@@ -101,7 +102,7 @@ TEST(RobotTuning, ClampsOutOfRangeSettingsAndFlagsBadAxes) {
   nan.stj.point.x() = kNaN;
   t = tune_robot(g, nan);
   EXPECT_EQ(t.status, TuningStatus::non_finite_input);
-  EXPECT_FALSE(t.output_written());
+  EXPECT_FALSE(t.output_written);
   EXPECT_TRUE(std::isnan(t.d1));
 }
 
@@ -129,8 +130,8 @@ TEST(RobotTuning, AnkleModelInputGivesItsUajHeightAndTilt) {
   const PatientAxes p = patient_axes_from_ankle_model(AnkleModel{});
   const RobotTuning t = tune_robot(seed_robot_geometry(), p);
   EXPECT_NEAR(t.d2_exact, 0.0576, 5e-5);
-  EXPECT_NEAR(t.uaj.angle / kDegree, 7.3, 0.05);
-  EXPECT_NEAR(std::abs(t.foot_rotation) / kDegree, 37.6, 0.05);
+  EXPECT_NEAR(t.uaj.angle / kRadiansPerDegree, 7.3, 0.05);
+  EXPECT_NEAR(std::abs(t.foot_rotation) / kRadiansPerDegree, 37.6, 0.05);
   // Its STJ meets the sole in front of the malleolar line: D1 < 0, far outside [3.5, 5.6] cm.
   EXPECT_EQ(t.status, TuningStatus::clamped);
   EXPECT_LT(t.d1_exact, 0.0);
@@ -141,6 +142,30 @@ TEST(RobotTuning, AnkleModelInputGivesItsUajHeightAndTilt) {
       tune_robot(seed_robot_geometry(), patient_axes_from_ankle_model(AnkleModel{left}));
   EXPECT_NEAR(tl.d1_exact, t.d1_exact, 1e-12);
   EXPECT_NEAR(tl.d2_exact, t.d2_exact, 1e-12);
+}
+
+// The robot's results have the shape of FitSummary: not_run and nothing written until computed,
+// output_written exactly when the status promises an output.
+TEST(RobotResults, FailClosedUntilComputed) {
+  const RobotTuning tuning;
+  EXPECT_EQ(tuning.status, TuningStatus::not_run);
+  EXPECT_FALSE(tuning.output_written);
+  EXPECT_EQ(to_string(tuning.status), "not_run");
+  const RobotTrajectory trajectory;
+  EXPECT_EQ(trajectory.status, TrajectoryStatus::not_run);
+  EXPECT_FALSE(trajectory.output_written);
+  EXPECT_EQ(to_string(trajectory.status), "not_run");
+  const ForwardSolution forward;
+  EXPECT_EQ(forward.status, RobotStatus::not_run);
+  EXPECT_FALSE(forward.output_written);
+
+  const RobotGeometry g = seed_robot_geometry();
+  const RobotTuning tuned = tune_robot(g, robot_axes_in_platform(g));
+  EXPECT_TRUE(tuned.output_written) << tuned.message;
+  EXPECT_TRUE(robot_trajectory(g, Exercise{}).output_written);
+  const ForwardSolution solved = solve_forward(g, leg_lengths(g, Eigen::Vector2d(0.1, 0.05)));
+  EXPECT_EQ(solved.output_written, std::isfinite(solved.q(0))) << solved.message;
+  EXPECT_TRUE(solved.output_written) << solved.message;
 }
 
 }  // namespace

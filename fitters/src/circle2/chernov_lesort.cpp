@@ -91,7 +91,7 @@ enum class Stop { gradient, no_descent, iteration_cap };
 
 // Levenberg–Marquardt on (A, D, ϑ) from q until the shared gradient rule holds, no step lowers F,
 // or `iterations` reaches the cap. Updates q, pass and iterations in place.
-Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& options,
+Stop descend(Points2 p, const Normalization2& norm, const Circle2ChernovLesortOptions& options,
              AlgebraicCircle& q, DistancePass& pass, int& iterations) {
   // The shared stopping rule is stated in (a, b, R); at A → 0 that circle is not finite, and
   // the iteration continues (it cannot stop at a line unless no step decreases F).
@@ -128,7 +128,7 @@ Stop descend(Points2 p, const Normalization2& norm, const ChernovLesortOptions& 
 
 }  // namespace
 
-Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options) {
+Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;

@@ -5,7 +5,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_hyper(Points2 points, const HyperOptions& options) {
+Circle2Fit fit_circle_hyper(Points2 points, const Circle2HyperOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [](Points2 p, const Normalization2& norm) {
     const detail::AlgebraicRFactor factor = detail::algebraic_r_factor(p, norm);
     const double Mz = factor.z_mean;

@@ -39,7 +39,7 @@ double mean_chi2(const Eigen::Matrix4d& M, double rho, double phi, double d) {
 
 }  // namespace
 
-KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const KarimakiOptions& options) {
+KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const Circle2KarimakiOptions& options) {
   Normalized result;
   Eigen::Index origin_index = 0;
   KarimakiFit out;
@@ -149,7 +149,7 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const KarimakiOp
   return out;
 }
 
-Circle2Fit fit_circle_karimaki(Points2 points, const KarimakiOptions& options) {
+Circle2Fit fit_circle_karimaki(Points2 points, const Circle2KarimakiOptions& options) {
   return fit_circle_karimaki_with_covariance(points, options).fit;
 }
 

@@ -9,7 +9,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_kasa(Points2 points, const KasaOptions& options) {
+Circle2Fit fit_circle_kasa(Points2 points, const Circle2KasaOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [](Points2 p, const Normalization2& norm) {
     const CircleMoments m = compute_circle_moments(p, norm);
     const double det = m.Muu * m.Mvv - m.Muv * m.Muv;

@@ -9,7 +9,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options) {
+Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;

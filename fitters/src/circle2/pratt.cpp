@@ -5,7 +5,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_pratt(Points2 points, const PrattOptions& options) {
+Circle2Fit fit_circle_pratt(Points2 points, const Circle2PrattOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [](Points2 p, const Normalization2& norm) {
     Eigen::Matrix4d N;  // N_P: 𝐀ᵀN_P𝐀 = B² + C² − 4AD
     N << 0, 0, 0, -2,   //

@@ -8,7 +8,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options) {
+Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit;
     if (!(options.mean_square_radius > 0.0) || !std::isfinite(options.mean_square_radius)) {

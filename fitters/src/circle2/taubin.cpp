@@ -8,7 +8,7 @@
 
 namespace arcid {
 
-Circle2Fit fit_circle_taubin(Points2 points, const TaubinOptions& options) {
+Circle2Fit fit_circle_taubin(Points2 points, const Circle2TaubinOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [](Points2 p, const Normalization2& norm) {
     // R factor of Z' = [z − 1, u, v, 1] (streamed, no n-sized storage; algebraic_svd.hpp). M_z
     // is 1 up to rounding by construction of the normalization, so z − 1 is already nearly

@@ -62,7 +62,7 @@ Circle2Fit thomas_chan(Points2 p, const Eigen::Vector2d& origin, double scale) {
 
 }  // namespace
 
-Circle2Fit fit_circle_thomas(Points2 points, const ThomasOptions& options) {
+Circle2Fit fit_circle_thomas(Points2 points, const Circle2ThomasOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     if (!options.raw_power_sums) return thomas_chan(p, norm.centroid, norm.scale);
     // Deliberately bypass the normalization: sums of the user's own coordinates. The circle is

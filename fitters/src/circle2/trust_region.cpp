@@ -44,7 +44,7 @@ class GeometricResiduals final : public ceres::CostFunction {
 
 }  // namespace
 
-Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& options) {
+Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
@@ -58,7 +58,7 @@ Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& opt
     problem.SetParameterLowerBound(theta, 2, 0.0);  // R ≤ 0 is never a circle
 
     ceres::Solver::Options solver;
-    solver.trust_region_strategy_type = options.strategy == TrustRegionOptions::Strategy::dogleg
+    solver.trust_region_strategy_type = options.strategy == Circle2TrustRegionOptions::Strategy::dogleg
                                             ? ceres::DOGLEG
                                             : ceres::LEVENBERG_MARQUARDT;
     solver.linear_solver_type = ceres::DENSE_QR;

@@ -24,7 +24,7 @@ double sphere_cost(const Eigen::Matrix3Xd& q, const Eigen::Vector3d& c, double r
 
 }  // namespace
 
-Circle3Fit fit_circle3_constrained(Points3 points, const ConstrainedCircle3Options& options) {
+Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptions& options) {
   return detail::run_circle3_fit(
       points, options, [&options](const detail::Circle3KernelInput& in) {
         const Eigen::Matrix3Xd q = in.normalization.apply(in.points);

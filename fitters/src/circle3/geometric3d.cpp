@@ -85,7 +85,7 @@ struct Solution {
 
 }  // namespace
 
-Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& options) {
+Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptions& options) {
   return detail::run_circle3_fit(
       points, options, [&options](const detail::Circle3KernelInput& in) {
         Circle3Fit fit;

@@ -15,7 +15,7 @@ constexpr double kShortChord = 1e-6;
 }  // namespace
 
 Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
-                                 const ProjectedCircle3Options& options) {
+                                 const Circle3ProjectedOptions& options) {
   return detail::run_circle3_fit(
       points, options, [circle2_fit](const detail::Circle3KernelInput& in) {
         const Eigen::Vector3d& n = in.plane.normal;

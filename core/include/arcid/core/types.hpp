@@ -33,6 +33,14 @@ struct Circle3 {
   double radius = kNaN;
 };
 
+// The closed interval [lo, hi] of one quantity, in that quantity's unit (a name ending in `_deg`
+// means degrees). NaN until set.
+struct Interval {
+  double lo = kNaN;
+  double hi = kNaN;
+  [[nodiscard]] bool contains(double x) const { return lo <= x && x <= hi; }
+};
+
 // Line in space through `point` with unit `direction`.
 struct Axis3 {
   Eigen::Vector3d point{kNaN, kNaN, kNaN};

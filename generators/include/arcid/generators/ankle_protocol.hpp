@@ -25,10 +25,10 @@ inline constexpr double kAnkleSigmaDigitizer = 0.4;    // mm, the seed's σ read
 
 struct AnkleProtocolSpec {
   int dp_count = 66;
-  AngleRangeDeg dp_range{-40.0, 30.0};
+  Interval dp_range{-40.0, 30.0};
   double dp_arc_ie_deg = 0.0;  // θie held during the DP arc
   int ie_count = 41;
-  AngleRangeDeg ie_range{-20.0, 20.0};
+  Interval ie_range{-20.0, 20.0};
   double ie_arc_dp_deg = 0.0;  // θdp held during the IE arc
   Spacing spacing = Spacing::uniform;
 

@@ -34,11 +34,6 @@ namespace arcid {
 
 enum class FootSide { right, left };
 
-struct AngleRangeDeg {
-  double min = 0.0;  // degrees
-  double max = 0.0;  // degrees
-};
-
 // θdp and θie in degrees, from standing.
 struct AnkleAngles {
   double dp_deg = 0.0;
@@ -58,8 +53,8 @@ struct AnkleParameters {
   // of P_f along the foot's long axis (anterior = −y at standing) at sole level (KINEMATICS.md
   // 4.1; the seed does not define P8).
   Eigen::Vector3d marker_from_pf{0.0, -140.0, 0.0};
-  AngleRangeDeg dp_range{-40.0, 30.0};  // [SEED] common range of θdp
-  AngleRangeDeg ie_range{-20.0, 20.0};  // [SEED] common range of θie
+  Interval dp_range{-40.0, 30.0};  // [SEED] common range of θdp, degrees
+  Interval ie_range{-20.0, 20.0};  // [SEED] common range of θie, degrees
   FootSide side = FootSide::right;
 
   // The Dul & Johnson-derived instance of KINEMATICS.md 1.2-1.3: axis directions recovered from

@@ -30,17 +30,12 @@
 
 namespace arcid {
 
-struct ValueRange {
-  double min = kNaN;
-  double max = kNaN;
-};
-
 struct PositionRanges {  // mm, table axes X, Y, Z
-  ValueRange x, y, z;
+  Interval x, y, z;
 };
 
 struct OrientationRanges {  // degrees
-  ValueRange roll, pitch, yaw;
+  Interval roll, pitch, yaw;
 };
 
 // Table axes of a displacement given in the shank frame.

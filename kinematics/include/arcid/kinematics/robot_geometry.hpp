@@ -41,12 +41,6 @@ std::optional<StjReading> stj_reading_from_string(std::string_view text);
 Eigen::Vector3d stj_direction(StjReading reading, double deg_xz, double deg_xy);
 
 // A closed interval [lo, hi].
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-  [[nodiscard]] bool contains(double x) const { return lo <= x && x <= hi; }
-};
-
 struct RobotGeometry {
   // --- [S] the seed's numbers (§3.3) ---
   std::array<Eigen::Vector3d, 2> base_points{Eigen::Vector3d(0.10, -0.15, 0.0),

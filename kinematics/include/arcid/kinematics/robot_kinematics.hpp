@@ -76,6 +76,7 @@ struct ForwardOptions {
 struct ForwardSolution {
   RobotStatus status = RobotStatus::not_run;
   std::string_view message = "forward problem was not solved";
+  bool output_written = false;    // q is written (ok, multiple_solutions, singular); else NaN
   Eigen::Vector2d q{kNaN, kNaN};  // (θ_dp, θ_ie), rad
   int iterations = 0;             // Newton iterations of the reported solution
   double residual = kNaN;         // ‖L(q) − L‖, m

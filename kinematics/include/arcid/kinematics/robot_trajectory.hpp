@@ -52,12 +52,14 @@ enum class TrajectoryStatus {
   invalid_exercise,   // non-finite values, duration or sample rate ≤ 0, > 1e7 samples; none
   outside_workspace,  // the sweep leaves the angle ranges; no samples
   too_fast,           // the platform's ‖ω‖ exceeds the angular-velocity bound; no samples
+  not_run,            // robot_trajectory was not called
 };
 std::string_view to_string(TrajectoryStatus status);
 
 struct RobotTrajectory {
-  TrajectoryStatus status = TrajectoryStatus::invalid_exercise;
+  TrajectoryStatus status = TrajectoryStatus::not_run;
   std::string_view message = "trajectory was not computed";
+  bool output_written = false;  // `samples` and the peaks are written (status ok)
   std::vector<TrajectorySample> samples;
   double peak_angular_velocity = kNaN;  // rad/s
   double peak_leg_speed = kNaN;         // max |L̇_i|, m/s

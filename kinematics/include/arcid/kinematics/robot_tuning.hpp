@@ -60,6 +60,7 @@ enum class TuningStatus {
   degenerate_axes,   // UAJ vertical or parallel to the midsagittal plane, or STJ parallel to
                      // the sole; no output
   non_finite_input,  // NaN/Inf or zero direction; no output
+  not_run,           // tune_robot was not called
 };
 std::string_view to_string(TuningStatus status);
 
@@ -82,8 +83,9 @@ struct AxisMisalignment {
 };
 
 struct RobotTuning {
-  TuningStatus status = TuningStatus::non_finite_input;
+  TuningStatus status = TuningStatus::not_run;
   std::string_view message = "tuning was not run";
+  bool output_written = false;  // the settings below are written (ok or clamped); else NaN
   double d1 = kNaN;  // the settings to use, m
   double d2 = kNaN;
   double d1_exact = kNaN;  // before clamping, m
@@ -95,9 +97,6 @@ struct RobotTuning {
   AxisMisalignment uaj;
   AxisMisalignment stj;
   DesignCheck design;  // the design check re-run at (d1, d2)
-  [[nodiscard]] bool output_written() const {
-    return status == TuningStatus::ok || status == TuningStatus::clamped;
-  }
 };
 
 RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient,

@@ -3,14 +3,14 @@
 
 namespace arcid {
 
-struct ChernovLesortOptions {
+struct Circle2ChernovLesortOptions {
   Circle2Start start = Circle2Start::hyper;
   // Outer iterations (accepted or finally rejected steps); hitting it gives max_iterations with
   // the last iterate. Slower than plain LM (Chernov & Lesort 2005, §6): on an arc it takes about
   // as many steps, but crossing from one side of a flat sample to the other (the W example) takes
   // a few dozen.
   int max_iterations = 500;
-  // The shared geometric stopping rule (LmOptions::gradient_tolerance): converged when
+  // The shared geometric stopping rule (Circle2LmOptions::gradient_tolerance): converged when
   // max_j |∂(F/2n)/∂θ_j| ≤ gradient_tolerance · max(1, R) with θ = (a, b, R) in normalized
   // coordinates, evaluated at the circle the current (A, D, ϑ) describes. The same rule as lm,
   // trust-region and landau, so all four agree to the same accuracy.
@@ -47,6 +47,6 @@ struct ChernovLesortOptions {
 // descends to the symmetric saddle centre (0, 1.02), R = 5.12, F = 82), it is restarted once from
 // that line (A = 0), from which it bends to the better side. A result at or beyond a line
 // (|A| → 0, or F not below the line's) is degenerate_input, never ok. Needs 3 points.
-Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options = {});
+Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options = {});
 
 }  // namespace arcid

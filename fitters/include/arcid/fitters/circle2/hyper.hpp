@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct HyperOptions {
+struct Circle2HyperOptions {
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
 };
 
@@ -12,6 +12,6 @@ struct HyperOptions {
 // in the SVD form of Chernov's HyperSVD (METHODS.md §2.1): minimise 𝐀ᵀM𝐀 subject to 𝐀ᵀN_H𝐀 = 1
 // on centred, scaled data. Zero essential radius bias; leading-order covariance = KCR.
 // Needs 3 points (the SVD exact branch interpolates them).
-Circle2Fit fit_circle_hyper(Points2 points, const HyperOptions& options = {});
+Circle2Fit fit_circle_hyper(Points2 points, const Circle2HyperOptions& options = {});
 
 }  // namespace arcid

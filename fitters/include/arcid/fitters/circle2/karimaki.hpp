@@ -5,7 +5,7 @@
 
 namespace arcid {
 
-struct KarimakiOptions {
+struct Circle2KarimakiOptions {
   // Apply Karimäki's first-order correction for the factor (1 + ρd)² that the closed form drops
   // from χ² = Σε²: one Gauss–Newton step with the error matrix towards the minimum of χ². With
   // ε = ½ρ(‖p − c‖² − R²) that χ² is Pratt's objective, so the corrected fit lands close to
@@ -62,10 +62,10 @@ struct KarimakiFit {
 // Invariance: the estimate depends on the reference point, but O is a data point chosen by
 // index and the fit runs on centred, scaled data, so it is equivariant under translation,
 // rotation and scaling of the input (checked by the registry suite). Needs 3 points.
-Circle2Fit fit_circle_karimaki(Points2 points, const KarimakiOptions& options = {});
+Circle2Fit fit_circle_karimaki(Points2 points, const Circle2KarimakiOptions& options = {});
 
 // The same fit with Karimäki's parameters and their covariance.
 KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
-                                                const KarimakiOptions& options = {});
+                                                const Circle2KarimakiOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct KasaOptions {
+struct Circle2KasaOptions {
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
 };
 
@@ -11,6 +11,6 @@ struct KasaOptions {
 // minimise Σ(‖p_i − c‖² − R²)², linear in (a, b, R² − a² − b²). Solved on centred, scaled data
 // from the moments (METHODS.md §2.8): [[Muu, Muv], [Muv, Mvv]]·c = ½(Muz, Mvz),
 // R² = ‖c‖² + Mz. Biased toward small circles on short arcs. Needs 3 points.
-Circle2Fit fit_circle_kasa(Points2 points, const KasaOptions& options = {});
+Circle2Fit fit_circle_kasa(Points2 points, const Circle2KasaOptions& options = {});
 
 }  // namespace arcid

@@ -3,14 +3,14 @@
 
 namespace arcid {
 
-struct LandauOptions {
+struct Circle2LandauOptions {
   Circle2Start start = Circle2Start::hyper;
   // Passes over the points (fixed-point evaluations). The plain iteration converges linearly
   // with a rate → 1 as the arc shrinks: a 60° arc needs thousands to reach the gradient
   // tolerance below (METHODS.md §2.3); the accelerated variant needs tens. Checked before each
   // step, and an accelerated step takes up to 5 passes, so it may overshoot by up to 4.
   int max_iterations = 200000;
-  // The same gradient rule as the other geometric fits (LmOptions::gradient_tolerance): stop when
+  // The same gradient rule as the other geometric fits (Circle2LmOptions::gradient_tolerance): stop when
   // max_j |∂(F/2n)/∂c_j| ≤ tolerance · max(1, R) at R = ⟨r_i⟩, in normalized coordinates.
   double gradient_tolerance = 1e-12;
   // SQUAREM extrapolation (R. Varadhan, C. Roland, "Simple and globally convergent methods for
@@ -36,6 +36,6 @@ struct LandauOptions {
 // monotonically (Späth 1996) and the gradient that decides convergence is the step itself, tested
 // against an absolute tolerance rather than a relative step. A point at the centre (r_i = 0) has
 // no direction and contributes 0 to ⟨(p_i − c)/r_i⟩. Needs 3 points.
-Circle2Fit fit_circle_landau(Points2 points, const LandauOptions& options = {});
+Circle2Fit fit_circle_landau(Points2 points, const Circle2LandauOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct LmOptions {
+struct Circle2LmOptions {
   Circle2Start start = Circle2Start::hyper;
   // Outer iterations (accepted or finally rejected steps); hitting it gives max_iterations with
   // the last iterate. From an algebraic start 5–20 are typical (METHODS.md §2.6).
@@ -32,9 +32,9 @@ struct LmOptions {
 // F = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖ (N. Chernov, C. Lesort, "Least squares fitting of
 // circles", J. Math. Imaging Vision 23 (2005) 239–252, §3; METHODS.md §2.6), with the moment form
 // of JᵀJ, so each iteration is one pass over the points. Steps with R ≤ 0 or no decrease of F are
-// rejected. Stops on the gradient (LmOptions::gradient_tolerance), never on the step size. A
+// rejected. Stops on the gradient (Circle2LmOptions::gradient_tolerance), never on the step size. A
 // circle that runs away beyond detail::kMaxNormalizedRadius (a nearly straight sample, or a start
 // on the wrong side of one) is degenerate_input, never ok. Needs 3 points.
-Circle2Fit fit_circle_lm(Points2 points, const LmOptions& options = {});
+Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct PrattOptions {
+struct Circle2PrattOptions {
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
 };
 
@@ -13,6 +13,6 @@ struct PrattOptions {
 // form of Chernov's PrattSVD (METHODS.md §1, §2.4): minimise 𝐀ᵀM𝐀 subject to 𝐀ᵀN_P𝐀 = 1,
 // N_P = [[0,0,0,−2],[0,1,0,0],[0,0,1,0],[−2,0,0,0]], on centred, scaled data.
 // Essential radius bias +2σ²/R; same centre and η as Hyper, R_P² − R_H² = 4η. Needs 3 points.
-Circle2Fit fit_circle_pratt(Points2 points, const PrattOptions& options = {});
+Circle2Fit fit_circle_pratt(Points2 points, const Circle2PrattOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct RiemannOptions {
+struct Circle2RiemannOptions {
   // false: Lillekjendlie's unweighted plane fit. true: Strandlie, Wroldsen, Frühwirth &
   // Lillekjendlie's weights w_i = (1 + z_i)², which make the plane residuals equal to the
   // planar algebraic residuals (METHODS.md §2.5, "SWFL").
@@ -33,6 +33,6 @@ struct RiemannOptions {
 // fit here always runs on data centred at their centroid and scaled to a fixed ⟨z⟩, and the
 // sphere is symmetric about its Z axis, so the result is equivariant under translation,
 // rotation and scaling of the input. Needs 3 points.
-Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options = {});
+Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options = {});
 
 }  // namespace arcid

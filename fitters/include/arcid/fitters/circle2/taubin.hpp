@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct TaubinOptions {
+struct Circle2TaubinOptions {
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
 };
 
@@ -13,6 +13,6 @@ struct TaubinOptions {
 // + B² + C² = 1 on centred data. In Chernov's TaubinSVD form (METHODS.md §1): the last
 // right-singular vector (A', B, C) of the n×3 matrix [(z − M_z)/(2√M_z), u, v], then
 // A = A'/(2√M_z), D = −M_z·A. Essential radius bias +σ²/R. Needs 3 points.
-Circle2Fit fit_circle_taubin(Points2 points, const TaubinOptions& options = {});
+Circle2Fit fit_circle_taubin(Points2 points, const Circle2TaubinOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct ThomasOptions {
+struct Circle2ThomasOptions {
   // false: power sums of the centred, scaled points (the default; numerically Kåsa's fit).
   // true: Thomas & Chan's raw power sums of the user's coordinates, exactly as published. Only
   // for showing their conditioning: the sums cancel catastrophically once the offset of the data
@@ -19,6 +19,6 @@ struct ThomasOptions {
 // a₁a + b₁b = c₁, a₂a + b₂b = c₂ in the power sums Σx, Σy, Σx², Σxy, Σy², Σx³, Σx²y, Σxy², Σy³
 // is solved by Cramer's rule (METHODS.md §2.9). Identical to Kåsa in exact arithmetic.
 // Needs 3 points.
-Circle2Fit fit_circle_thomas(Points2 points, const ThomasOptions& options = {});
+Circle2Fit fit_circle_thomas(Points2 points, const Circle2ThomasOptions& options = {});
 
 }  // namespace arcid

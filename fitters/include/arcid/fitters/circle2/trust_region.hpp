@@ -3,13 +3,13 @@
 
 namespace arcid {
 
-struct TrustRegionOptions {
+struct Circle2TrustRegionOptions {
   enum class Strategy { levenberg_marquardt, dogleg };  // Ceres' TrustRegionStrategyType
 
   Circle2Start start = Circle2Start::hyper;
   Strategy strategy = Strategy::levenberg_marquardt;
   int max_iterations = 100;  // Ceres iterations (successful + unsuccessful steps)
-  // The same gradient rule as LmOptions::gradient_tolerance (max_j |∂(F/2n)/∂θ_j| ≤
+  // The same gradient rule as Circle2LmOptions::gradient_tolerance (max_j |∂(F/2n)/∂θ_j| ≤
   // tolerance · max(1, R) in normalized coordinates, R of the start); Ceres' function and
   // parameter tolerances, which are step-size rules, are switched off (but Ceres still stops when
   // a step leaves the cost exactly unchanged, which bounds the accuracy at ~σ·√(ε/λ_min) in
@@ -33,6 +33,6 @@ struct TrustRegionOptions {
 // termination maps to FitStatus: CONVERGENCE → ok, NO_CONVERGENCE → max_iterations, FAILURE →
 // numerical_failure; a circle running away beyond detail::kMaxNormalizedRadius is
 // degenerate_input. Needs 3 points.
-Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& options = {});
+Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptions& options = {});
 
 }  // namespace arcid

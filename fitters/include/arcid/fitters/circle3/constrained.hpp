@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct ConstrainedCircle3Options {
+struct Circle3ConstrainedOptions {
   PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
   int max_iterations = 100;
   [[nodiscard]] OptionsError validate() const {
@@ -21,6 +21,6 @@ struct ConstrainedCircle3Options {
 // data, started from the centroid and the rms distance to it; a step that raises the cost is
 // halved (at most 20 times). The objective is algebraic (Kåsa-like in the plane), so the fit is
 // exact on exact data but biased under noise on short arcs. Needs 3 points.
-Circle3Fit fit_circle3_constrained(Points3 points, const ConstrainedCircle3Options& options = {});
+Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptions& options = {});
 
 }  // namespace arcid

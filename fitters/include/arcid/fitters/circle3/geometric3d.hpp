@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct Geometric3dOptions {
+struct Circle3Geometric3dOptions {
   PlaneFitFn plane_fit = nullptr;  // plane of the starting fit; nullptr: fit_plane_svd
   Circle2FitFn start = nullptr;    // 2D fit of the starting projected fit; nullptr: hyper
   int max_iterations = 2000;
@@ -27,6 +27,6 @@ struct Geometric3dOptions {
 // line in space (a runaway from a start on the wrong side of a flat sample, Chernov's W example)
 // is retried once from projected:chernov-lesort; if that is no better either, degenerate_input.
 // Needs 3 points.
-Circle3Fit fit_circle3_geometric3d(Points3 points, const Geometric3dOptions& options = {});
+Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct ProjectedCircle3Options {
+struct Circle3ProjectedOptions {
   PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // nullptr is the default
 };
@@ -17,6 +17,6 @@ struct ProjectedCircle3Options {
 // keeps the centre on the plane when p₁ is noisy. Any 2D fitter works; its status (e.g.
 // too_few_points below its minimum) is passed through.
 Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
-                                 const ProjectedCircle3Options& options = {});
+                                 const Circle3ProjectedOptions& options = {});
 
 }  // namespace arcid
