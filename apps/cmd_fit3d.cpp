@@ -35,7 +35,7 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
     const PlaneMethod* plane = &plane_method_arg(args.plane);
     const Circle3Method* circle = &circle3_method_arg(args.circle);
     const Eigen::Matrix3Xd points = read_points3(args.input);
-    const Circle3Fit fit = circle->fit(points, *plane);
+    const Circle3Fit fit = circle->fit(points, plane->fit);
     const bool written = fit.summary.output_written;
     const double rms_residual = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
     const Axis3 axis = written ? axis_from_circle(fit.circle, points) : Axis3{};

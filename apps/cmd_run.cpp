@@ -32,14 +32,14 @@ struct RunArgs {
 };
 
 // The 2D methods to compare: the whole registry, or the --methods subset in registry order.
-exp::MethodSet method_set(const RunArgs& a) {
+MethodSet method_set(const RunArgs& a) {
   static std::vector<Circle2Method> chosen;
   if (a.methods.empty()) return {};
   chosen.clear();
   for (const auto& name : a.methods) {
     chosen.push_back(circle2_method_arg(name, "in --methods"));
   }
-  return exp::MethodSet{chosen};
+  return MethodSet{chosen};
 }
 
 exp::RunConfig to_config(const RunArgs& a, const std::string& out) {
@@ -58,7 +58,7 @@ exp::RunConfig to_config(const RunArgs& a, const std::string& out) {
   return cfg;
 }
 
-void run_one(const exp::Experiment& e, const exp::RunConfig& cfg, const exp::MethodSet& methods,
+void run_one(const exp::Experiment& e, const exp::RunConfig& cfg, const MethodSet& methods,
              const std::string& dir) {
   const auto start = std::chrono::steady_clock::now();
   // Only rank 0 speaks; other ranks of an MPI job work silently.

@@ -9,6 +9,11 @@
 //   identify/ankle                    identify_two_axes on the simulated ankle protocol
 //                                     (66 + 41 points, σ = 0.04 mm, svd + geometric3d)
 //   mc/fitter-comparison/threads:<T>  Monte Carlo runner throughput (fits/s), 1, 2 and all threads
+//   call/{direct,descriptor}/20       Kasa on 20 points called directly and through its registry
+//                                     descriptor (a std::function): the cost of a callable `fit`
+//
+// The suites run over a MethodSet (arcid::bench::run_benchmarks), so a project's own methods are
+// benchmarked like the built-in ones; arcid-bench runs them on the built-in set.
 //
 // Default run (< 5 minutes): --benchmark_min_time=0.1 unless given; iterative methods (Landau)
 // only up to N = 10^4. The summary adds the median iterations of the geometric fits on the 60°
@@ -40,6 +45,8 @@
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
 #include "arcid/fitters/axis.hpp"
+#include "arcid/bench/benchmarks.hpp"
+#include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
@@ -89,8 +96,8 @@ gen::Arc3Trial make_input3(int n) {
   return gen::make_arc3_trial(spec, gen::NoiseModel::gaussian(kScenarios2[0].sigma), engine);
 }
 
-void register_circle2() {
-  for (const Circle2Method& m : circle2_methods()) {
+void register_circle2(std::span<const Circle2Method> methods) {
+  for (const Circle2Method& m : methods) {
     for (const Scenario2& s : kScenarios2) {
       for (const int n : kSizes) {
         if (n < m.min_points) continue;
@@ -132,9 +139,29 @@ void register_moments() {
   }
 }
 
+// The cost of calling a fitter through its descriptor's std::function rather than directly: Kasa
+// on 20 points (about the cheapest fit) makes the overhead as visible as it can be.
+void register_call() {
+  const Circle2Method& kasa = *find_circle2_method("kasa");
+  const auto run = [](benchmark::State& state, const auto& fit) {
+    const gen::Arc2Trial input = make_input(kScenarios2[0], 20);
+    for (auto _ : state) {
+      Circle2Fit result = fit(input.points);
+      benchmark::DoNotOptimize(result);
+    }
+    state.SetItemsProcessed(state.iterations() * 20);
+  };
+  benchmark::RegisterBenchmark("call/direct/20", [run](benchmark::State& state) {
+    run(state, [](Points2 p) { return fit_circle_kasa(p); });
+  });
+  benchmark::RegisterBenchmark("call/descriptor/20", [run, &kasa](benchmark::State& state) {
+    run(state, kasa.fit);
+  });
+}
+
 // Counters: normal_error = angle (rad) between the fitted normal and the true axis.
-void register_plane() {
-  for (const PlaneMethod& m : plane_methods()) {
+void register_plane(std::span<const PlaneMethod> methods) {
+  for (const PlaneMethod& m : methods) {
     for (const int n : kSizes) {
       if (n < m.min_points) continue;
       const std::string name = "plane/" + std::string(m.name) + "/" + std::to_string(n);
@@ -159,9 +186,9 @@ void register_plane() {
 
 // Every 3D circle method with the default (svd) plane. Counters: centre error (/R), normal error
 // (rad) and the circle step's iterations.
-void register_circle3() {
+void register_circle3(std::span<const Circle3Method> methods) {
   const PlaneMethod& plane = *find_plane_method("svd");
-  for (const Circle3Method& m : circle3_methods()) {
+  for (const Circle3Method& m : methods) {
     // projected:landau inherits Landau's ~10^4 sweeps on a 60° arc (see kMaxIterativeSize).
     const bool slow_iterative = m.circle2 != nullptr && m.family == MethodFamily::iterative;
     for (const int n : kSizes) {
@@ -172,7 +199,7 @@ void register_circle3() {
         const gen::Arc3Trial input = make_input3(n);
         Circle3Fit fit;
         for (auto _ : state) {
-          fit = m.fit(input.points, plane);
+          fit = m.fit(input.points, plane.fit);
           benchmark::DoNotOptimize(fit);
         }
         if (!fit.summary.output_written) {
@@ -224,7 +251,7 @@ void register_identify() {
 constexpr std::int64_t kMcTrials = 60;  // per scenario: 180 trials × methods fits per iteration
 constexpr int kMcUnitSize = 10;         // 18 work units, enough to balance 2 threads
 
-void register_mc() {
+void register_mc(std::span<const Circle2Method> methods) {
   std::vector<int> thread_counts = {1, 2};
   const int all = exp::resolve_threads(exp::RunConfig{});
   if (all > 2) thread_counts.push_back(all);
@@ -232,7 +259,7 @@ void register_mc() {
     const std::string name = "mc/fitter-comparison/threads:" + std::to_string(threads);
     benchmark::RegisterBenchmark(
         name.c_str(),
-        [threads](benchmark::State& state) {
+        [threads, methods](benchmark::State& state) {
           exp::Study study;
           study.experiment = "bench-fitter-comparison";
           std::vector<gen::Arc2Spec> arcs;
@@ -244,7 +271,6 @@ void register_mc() {
             arc.n = n;
             arcs.push_back(arc);
           }
-          const std::span<const Circle2Method> methods = circle2_methods();
           for (const Circle2Method& m : methods) study.methods.emplace_back(m.name);
           exp::RunConfig cfg;
           cfg.threads = threads;
@@ -293,9 +319,9 @@ struct IterationRow {
   int max;
 };
 
-std::vector<IterationRow> geometric_iterations() {
+std::vector<IterationRow> geometric_iterations(std::span<const Circle2Method> methods) {
   std::vector<IterationRow> rows;
-  for (const Circle2Method& m : circle2_methods()) {
+  for (const Circle2Method& m : methods) {
     if (m.family != MethodFamily::geometric) continue;
     for (const int n : {20, 100, 1000}) {
       std::vector<int> iterations;
@@ -465,7 +491,9 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace arcid::bench {
+
+int run_benchmarks(int argc, char** argv, const MethodSet& methods) {
   const auto start = std::chrono::steady_clock::now();
   const std::string load_before = load_average();
   std::string summary_path;
@@ -490,16 +518,18 @@ int main(int argc, char** argv) {
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
+  const std::vector<Circle3Method> circle3 = methods.circle3();
   register_moments();
-  register_circle2();
-  register_plane();
-  register_circle3();
+  register_call();
+  register_circle2(methods.circle2);
+  register_plane(methods.plane);
+  register_circle3(circle3);
   register_identify();
-  register_mc();
+  register_mc(methods.circle2);
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const std::vector<SummaryRow> rows = summary_rows(reporter.ns());
-  const std::vector<IterationRow> iterations = geometric_iterations();
+  const std::vector<IterationRow> iterations = geometric_iterations(methods.circle2);
   const std::string table = markdown(rows, reporter.mc(), iterations);
   std::fputs(table.c_str(), stdout);
   if (!summary_path.empty()) std::ofstream(summary_path) << table;
@@ -511,3 +541,5 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   return 0;
 }
+
+}  // namespace arcid::bench

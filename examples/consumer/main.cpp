@@ -1,11 +1,18 @@
 // A user-defined method next to the built-in ones: the circumcircle of the first, middle and
-// last points. It joins the built-in list as one more descriptor, as the experiments and
-// benchmarks accept.
+// last points. It joins the built-in list as one more descriptor (here a closure with state, as
+// a descriptor's `fit` may be), and that list reaches an experiment and the benchmarks as a
+// MethodSet: `fitter-comparison --quick` and the method's benchmarks run on it.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numbers>
+#include <sstream>
+#include <string>
 #include <vector>
 
+#include "arcid/bench/benchmarks.hpp"
+#include "arcid/experiments/experiment.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace {
@@ -31,13 +38,38 @@ arcid::Circle2Fit fit_three_point(arcid::Points2 p) {
   return out;
 }
 
+// fitter-comparison --quick with `methods` into a scratch folder: true when its summary lists
+// the user's method next to the built-in ones.
+bool run_fitter_comparison(const arcid::MethodSet& methods) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "arcid_consumer_fitter_comparison";
+  arcid::exp::RunConfig cfg;
+  cfg.quick = true;
+  cfg.progress = false;
+  cfg.out = dir;
+  arcid::exp::find_experiment("fitter-comparison")->run(cfg, methods, dir);
+  std::ifstream in(dir / "summary.csv");
+  std::stringstream summary;
+  summary << in.rdbuf();
+  std::filesystem::remove_all(dir);
+  const bool listed = summary.str().find(",three-point,") != std::string::npos &&
+                      summary.str().find(",hyper,") != std::string::npos;
+  std::cout << "fitter-comparison --quick: three-point " << (listed ? "compared" : "MISSING")
+            << '\n';
+  return listed;
+}
+
 }  // namespace
 
 int main() {
   std::vector<arcid::Circle2Method> methods(arcid::circle2_methods().begin(),
                                             arcid::circle2_methods().end());
-  methods.push_back(
-      {"three-point", arcid::MethodFamily::algebraic, 3, "user example", &fit_three_point});
+  int calls = 0;  // state of the closure: how often the method ran
+  methods.push_back({"three-point", arcid::MethodFamily::algebraic, 3, "user example",
+                     [&calls](arcid::Points2 p) {
+                       ++calls;
+                       return fit_three_point(p);
+                     }});
   Eigen::Matrix2Xd p(2, 9);
   for (int i = 0; i < 9; ++i) {
     const double t = 0.2 + 0.3 * i;
@@ -51,6 +83,15 @@ int main() {
     std::cout << m.name << ": " << arcid::to_string(fit.summary.status) << " error " << err << '\n';
     ok = ok && fit.summary.ok() && err < 1e-9;
   }
+  ok = ok && calls == 1;
+  const arcid::MethodSet set{methods};
+  ok = run_fitter_comparison(set) && ok;
+  // Its benchmark, from the same suites as arcid-bench (one size, a short run).
+  char arg0[] = "arcid_consumer";
+  char filter[] = "--benchmark_filter=^circle2/three-point/arc60/20$";
+  char min_time[] = "--benchmark_min_time=0.01";
+  char* argv[] = {arg0, filter, min_time};
+  ok = arcid::bench::run_benchmarks(3, argv, set) == 0 && ok;
   std::cout << (ok ? "consumer: ok" : "consumer: FAILED") << '\n';
   return ok ? 0 : 1;
 }

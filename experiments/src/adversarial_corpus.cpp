@@ -541,9 +541,7 @@ Expectation expectation_for(const AdversarialCase3& c, const Circle3Method& meth
   if (const auto* o = find_override(c.name, method.name)) {  // a 3D method's own exception
     return o->expectation;
   }
-  const bool geometric =
-      method.circle2 != nullptr ? method.circle2->geometric_minimum : method.name == "geometric3d";
-  if (!geometric && c.non_geometric) return *c.non_geometric;
+  if (!method.geometric_minimum && c.non_geometric) return *c.non_geometric;
   return c.circle;
 }
 

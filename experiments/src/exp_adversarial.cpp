@@ -10,7 +10,7 @@
 
 namespace arcid::exp {
 
-std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circle2,
+std::vector<AdversarialRow> run_adversarial(const MethodSet& methods,
                                             const CorpusOptions& options) {
   std::vector<AdversarialRow> rows;
   using Clock = std::chrono::steady_clock;
@@ -23,7 +23,7 @@ std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circl
     rows.push_back({family, std::string(method), name, points, e, s, std::move(v), t});
   };
   for (const AdversarialCase2& c : circle2_corpus(options)) {
-    for (const Circle2Method& m : circle2) {
+    for (const Circle2Method& m : methods.circle2) {
       const Expectation e = expectation_for(c, m);
       const auto t0 = Clock::now();
       const Circle2Fit fit = m.fit(c.points);
@@ -31,10 +31,10 @@ std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circl
       row("circle2", m.name, c.name, c.points.cols(), e, fit.summary, judge(c, e, fit), t);
     }
   }
-  const std::vector<Circle3Method> circle3 = make_circle3_methods(circle2);
+  const std::vector<Circle3Method> circle3 = methods.circle3();
   const PlaneMethod& svd = *find_plane_method("svd");
   for (const AdversarialCase3& c : circle3_corpus(options)) {
-    for (const PlaneMethod& m : plane_methods()) {
+    for (const PlaneMethod& m : methods.plane) {
       const Expectation e = expectation_for(c, m);
       const auto t0 = Clock::now();
       const PlaneFit fit = m.fit(c.points);
@@ -44,7 +44,7 @@ std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circl
     for (const Circle3Method& m : circle3) {
       const Expectation e = expectation_for(c, m);
       const auto t0 = Clock::now();
-      const Circle3Fit fit = m.fit(c.points, svd);
+      const Circle3Fit fit = m.fit(c.points, svd.fit);
       const double t = seconds(t0);
       row("circle3", m.name, c.name, c.points.cols(), e, fit.summary, judge(c, e, fit), t);
     }
@@ -64,7 +64,7 @@ void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::
   if (cfg.rank != 0) return;
   const CorpusOptions options{.large_points = cfg.quick ? kQuickLargePoints : kLargePoints,
                               .only = {}};
-  const std::vector<AdversarialRow> rows = run_adversarial(methods.circle2, options);
+  const std::vector<AdversarialRow> rows = run_adversarial(methods, options);
   CsvTable t({"family",       "method",     "case",           "points",       "expected",
               "why",          "status",     "output_written", "finite",       "checked",
               "correct",      "pass",       "center_error",   "radius_error", "normal_error_rad",

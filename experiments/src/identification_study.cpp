@@ -21,28 +21,29 @@ struct Pipeline {
 };
 
 // The pipelines of one study. It owns its 3D circle methods, which point into the study's
-// MethodSet::circle2; `pipelines` point into `circle3`, so the object is not copied or moved.
+// MethodSet::circle2; `list` points into `circle3`, so the object is not copied or moved.
 struct Pipelines {
   std::vector<Circle3Method> circle3;
   std::vector<Pipeline> list;
 
-  // The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
-  // method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
-  explicit Pipelines(const MethodSet& methods) : circle3(make_circle3_methods(methods.circle2)) {
-    const PlaneMethod* svd = find_plane_method("svd");
-    for (const auto& c : circle3) {
-      if (c.circle2 != nullptr) list.push_back({"svd+" + c.name, svd, &c});
-    }
-    for (const char* plane : {"lm", "tsvd-gn"}) {
-      for (const auto& c : circle3) {
-        if (c.name == "constrained") {
-          list.push_back({std::string(plane) + "+constrained", find_plane_method(plane), &c});
+  // From the methods' metadata: the seed's linear method (closed-form plane + every projected 2D
+  // fit), its nonlinear method (every iterative plane + each 3D circle fit that is neither
+  // projected nor a geometric minimum: the constrained sphere), and the orthogonal-distance
+  // reference (closed-form plane + each geometric-minimum 3D fit).
+  explicit Pipelines(const MethodSet& methods) : circle3(methods.circle3()) {
+    const auto add = [&](bool closed_form_plane, auto&& takes) {
+      for (const PlaneMethod& p : methods.plane) {
+        if ((p.family == MethodFamily::algebraic) != closed_form_plane) continue;
+        for (const Circle3Method& c : circle3) {
+          if (takes(c)) list.push_back({std::string(p.name) + "+" + c.name, &p, &c});
         }
       }
-    }
-    for (const auto& c : circle3) {
-      if (c.name == "geometric3d") list.push_back({"svd+geometric3d", svd, &c});
-    }
+    };
+    const auto projected = [](const Circle3Method& c) { return c.circle2 != nullptr; };
+    const auto spatial = [](const Circle3Method& c) { return c.circle2 == nullptr; };
+    add(true, projected);
+    add(false, [&](const Circle3Method& c) { return spatial(c) && !c.geometric_minimum; });
+    add(true, [&](const Circle3Method& c) { return spatial(c) && c.geometric_minimum; });
   }
   Pipelines(const Pipelines&) = delete;
   Pipelines& operator=(const Pipelines&) = delete;

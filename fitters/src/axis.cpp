@@ -104,7 +104,7 @@ Axis3 axis_from_circle(const Circle3& circle, Points3 points) {
 
 AxisEstimate estimate_axis(Points3 points, const PlaneMethod* plane, const Circle3Method* circle) {
   AxisEstimate est;
-  est.fit = circle_or_default(circle).fit(points, plane_or_default(plane));
+  est.fit = circle_or_default(circle).fit(points, plane_or_default(plane).fit);
   if (!est.fit.summary.output_written) return est;
   const Circle3& c = est.fit.circle;
   est.axis = axis_from_circle(c, points);

@@ -25,11 +25,24 @@
 namespace arcid {
 namespace {
 
-// Adapts fit_circle_<name>(points, options = {}) to the registry's plain function pointer.
+// Adapts fit_circle_<name>(points, options = {}) to the registry's Circle2FitFn.
 template <auto Fit>
 Circle2Fit with_defaults(Points2 points) {
   return Fit(points, {});
 }
+
+// The named variants: a method with other options than its defaults.
+Circle2Fit landau_accelerated(Points2 points) {
+  return fit_circle_landau(points, {.accelerated = true});
+}
+Circle2Fit lm_kasa_start(Points2 points) {
+  return fit_circle_lm(points, {.start = Circle2Start::kasa});
+}
+Circle2Fit trust_region_dogleg(Points2 points) {
+  return fit_circle_trust_region(points,
+                                 {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
+}
+Circle2Fit riemann_weighted(Points2 points) { return fit_circle_riemann(points, {.weighted = true}); }
 
 constexpr Invariance kFullyInvariant{};
 // Karimäki and Riemann are not invariant as published (the estimate depends on the reference
@@ -73,6 +86,20 @@ const std::array kCircle2Methods{
     Circle2Method{"taubin", MethodFamily::algebraic, 3,
                   "Taubin 1991, IEEE PAMI 13:1115 (TaubinSVD)", &with_defaults<fit_circle_taubin>,
                   kFullyInvariant},
+    // Named variants (options other than the defaults), tested and compared like the others.
+    Circle2Method{"landau:accelerated", MethodFamily::iterative, 3,
+                  "Landau 1987 with SQUAREM (Varadhan & Roland 2008, Scand. J. Stat. 35:335, S3)",
+                  &landau_accelerated, kFullyInvariant, kGeometricMinimum},
+    Circle2Method{"lm:kasa-start", MethodFamily::geometric, 3,
+                  "Chernov & Lesort 2005, JMIV 23:239, started from Kasa instead of Hyper",
+                  &lm_kasa_start, kFullyInvariant, kGeometricMinimum},
+    Circle2Method{"trust-region:dogleg", MethodFamily::geometric, 3,
+                  "Powell 1970 dogleg trust region (Ceres DOGLEG), residual r_i - R",
+                  &trust_region_dogleg, kFullyInvariant, kGeometricMinimum},
+    Circle2Method{"riemann:weighted", MethodFamily::algebraic, 3,
+                  "Strandlie, Wroldsen, Fruhwirth & Lillekjendlie 2000, CPC 131:95 (weights "
+                  "(1 + z_i)^2)",
+                  &riemann_weighted, kFullyInvariant},
 };
 
 template <auto Fit>
@@ -84,22 +111,19 @@ PlaneFit plane_with_defaults(Points3 points) {
 const std::array kPlaneMethods{
     PlaneMethod{"svd", MethodFamily::algebraic, 3,
                 "Shakarji 1998, J. Res. NIST 103:633, sec. 3.1; dissertation sec. 4.3 Step 1",
-                &plane_with_defaults<fit_plane_svd>},
+                &plane_with_defaults<fit_plane_svd>, kFullyInvariant, kGeometricMinimum},
     PlaneMethod{"lm", MethodFamily::geometric, 3,
                 "Marquardt 1963; dissertation sec. 4.2 eqs. 7, 8, 10",
-                &plane_with_defaults<fit_plane_lm>},
+                &plane_with_defaults<fit_plane_lm>, kFullyInvariant, kGeometricMinimum},
     PlaneMethod{"tsvd-gn", MethodFamily::geometric, 3,
                 "dissertation sec. 4.2 eq. 9 (truncated SVD); Hollerbach & Wampler 1996",
-                &plane_with_defaults<fit_plane_tsvd_gn>},
+                &plane_with_defaults<fit_plane_tsvd_gn>, kFullyInvariant, kGeometricMinimum},
 };
 
-Circle3Fit constrained_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method*) {
+Circle3Fit constrained_circle3(Points3 points, const PlaneFitFn& plane_fit) {
   return fit_circle3_constrained(points, {.plane_fit = plane_fit});
 }
-Circle3Fit projected_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method* circle2) {
-  return fit_circle3_projected(points, circle2->fit, {.plane_fit = plane_fit});
-}
-Circle3Fit geometric3d_circle3(Points3 points, PlaneFitFn plane_fit, const Circle2Method*) {
+Circle3Fit geometric3d_circle3(Points3 points, const PlaneFitFn& plane_fit) {
   return fit_circle3_geometric3d(points, {.plane_fit = plane_fit});
 }
 
@@ -144,13 +168,17 @@ std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> c
                      "dissertation sec. 4.2 Step 2, eq. 11 (sphere residuals, KKT)",
                      &constrained_circle3});
   for (const auto& m : circle2) {
+    const Circle2Method* fit2 = &m;
     methods.push_back({"projected:" + std::string(m.name), m.family, std::max(3, m.min_points),
                        "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
-                       &projected_circle3, &m});
+                       [fit2](Points3 points, const PlaneFitFn& plane_fit) {
+                         return fit_circle3_projected(points, fit2->fit, {.plane_fit = plane_fit});
+                       },
+                       m.invariance, m.geometric_minimum, fit2});
   }
   methods.push_back({"geometric3d", MethodFamily::geometric, 3,
                      "orthogonal-distance ML circle in space (Ceres), from projected:hyper",
-                     &geometric3d_circle3});
+                     &geometric3d_circle3, kFullyInvariant, kGeometricMinimum});
   return methods;
 }
 
@@ -162,6 +190,12 @@ std::span<const Circle3Method> circle3_methods() {
 const Circle3Method* find_circle3_method(std::string_view name,
                                          std::span<const Circle3Method> methods) {
   return find_by_name(name, methods);
+}
+
+std::vector<Circle3Method> MethodSet::circle3() const {
+  std::vector<Circle3Method> methods = make_circle3_methods(circle2);
+  methods.insert(methods.end(), extra_circle3.begin(), extra_circle3.end());
+  return methods;
 }
 
 }  // namespace arcid

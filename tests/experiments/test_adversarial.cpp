@@ -46,7 +46,7 @@ int large_points() {
 
 const std::vector<AdversarialRow>& rows() {
   static const std::vector<AdversarialRow> r =
-      run_adversarial(circle2_methods(), {.large_points = kSmallLargeCase, .only = {}});
+      run_adversarial(MethodSet{}, {.large_points = kSmallLargeCase, .only = {}});
   return r;
 }
 
@@ -63,7 +63,7 @@ TEST(Adversarial, EveryMethodMeetsEveryCasesExpectation) {
 
 TEST(Adversarial, TheLargeCaseAtFullSize) {
   const int n = large_points();
-  const auto large = run_adversarial(circle2_methods(), {.large_points = n, .only = "large_n"});
+  const auto large = run_adversarial(MethodSet{}, {.large_points = n, .only = "large_n"});
   ASSERT_EQ(large.size(),
             circle2_methods().size() + plane_methods().size() + circle3_methods().size());
   for (const AdversarialRow& r : large) {

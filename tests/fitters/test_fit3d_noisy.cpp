@@ -43,7 +43,7 @@ std::vector<AxisErrors> run(std::span<const Circle3Method> methods, double span,
     const Eigen::Matrix3Xd p =
         test::add_noise(test::arc3_points(truth, 0.0, span, 25), 1.0, seed + 1 + t);
     for (std::size_t m = 0; m < methods.size(); ++m) {
-      const Circle3Fit fit = methods[m].fit(p, plane);
+      const Circle3Fit fit = methods[m].fit(p, plane.fit);
       // geometric3d must always succeed; another method may fail a trial (e.g. an iterative 2D
       // fit at its iteration cap), which is then left out of the paired comparison.
       if (methods[m].name == "geometric3d") {

@@ -38,7 +38,7 @@ class Fit3dCombinations : public ::testing::TestWithParam<Combination> {
  protected:
   const PlaneMethod& plane() const { return std::get<0>(GetParam()); }
   const Circle3Method& circle() const { return std::get<1>(GetParam()); }
-  Circle3Fit fit(const Eigen::Matrix3Xd& p) const { return circle().fit(p, plane()); }
+  Circle3Fit fit(const Eigen::Matrix3Xd& p) const { return circle().fit(p, plane().fit); }
 };
 
 std::string combination_name(const ::testing::TestParamInfo<Combination>& info) {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "arcid/fitters/circle2/moments.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid::detail {
 

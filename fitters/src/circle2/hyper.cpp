@@ -1,7 +1,7 @@
 #include "arcid/fitters/circle2/hyper.hpp"
 
 #include "algebraic_svd.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "geometric.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 #include "start.hpp"
 
 namespace arcid {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "algebraic_svd.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "geometric.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 #include "start.hpp"
 
 namespace arcid {

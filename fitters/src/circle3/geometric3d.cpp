@@ -93,7 +93,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
         const Eigen::Matrix3Xd q = norm.apply(in.points);
         // The start is projected:<start> with the same plane method (which refits the plane:
         // deterministic, and cheap next to the iteration).
-        const auto solve = [&](Circle2FitFn start_fit, Solution& s) -> FitSummary {
+        const auto solve = [&](const Circle2FitFn& start_fit, Solution& s) -> FitSummary {
           const Circle3Fit start =
               fit_circle3_projected(in.points, start_fit, {.plane_fit = options.plane_fit});
           if (!start.summary.output_written) return start.summary;

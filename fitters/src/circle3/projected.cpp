@@ -14,10 +14,10 @@ constexpr double kShortChord = 1e-6;
 
 }  // namespace
 
-Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
+Circle3Fit fit_circle3_projected(Points3 points, const Circle2FitFn& circle2_fit,
                                  const Circle3ProjectedOptions& options) {
   return detail::run_circle3_fit(
-      points, options, [circle2_fit](const detail::Circle3KernelInput& in) {
+      points, options, [&circle2_fit](const detail::Circle3KernelInput& in) {
         const Eigen::Vector3d& n = in.plane.normal;
         const Eigen::Vector3d p1 = in.points.col(0);
         const Eigen::Vector3d origin = p1 - (n.dot(p1) - in.plane.offset) * n;

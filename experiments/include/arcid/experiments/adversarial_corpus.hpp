@@ -129,10 +129,10 @@ struct AdversarialRow {
   double wall_time_s = 0;  // of the one fit (no repetitions)
 };
 
-// Every 2D method on circle2_corpus, then every plane method and every 3D circle method
-// (make_circle3_methods(circle2), on the svd plane) on circle3_corpus. Serial, so the wall
-// times are those of a lone fit.
-std::vector<AdversarialRow> run_adversarial(std::span<const Circle2Method> circle2,
+// Every 2D method of `methods` on circle2_corpus, then every plane method and every 3D circle
+// method (methods.circle3(), on the svd plane) on circle3_corpus. Serial, so the wall times are
+// those of a lone fit.
+std::vector<AdversarialRow> run_adversarial(const MethodSet& methods,
                                             const CorpusOptions& options = {});
 
 }  // namespace arcid::exp

@@ -14,12 +14,6 @@
 
 namespace arcid::exp {
 
-// The methods an experiment compares. Defaults to the built-in registry; a project that uses
-// the installed package can pass its own list (built-ins plus its descriptors).
-struct MethodSet {
-  std::span<const Circle2Method> circle2 = circle2_methods();
-};
-
 struct Experiment {
   std::string_view name;
   std::string_view reproduces;  // the dissertation's table/figure, or what is new

@@ -11,6 +11,8 @@
 // geometric fits, the algebraic objective 𝐀ᵀM𝐀/𝐀ᵀN𝐀 (mean over points) for algebraic ones.
 #pragma once
 
+#include <functional>
+
 #include "arcid/core/status.hpp"
 #include "arcid/core/types.hpp"
 
@@ -21,8 +23,9 @@ struct Circle2Fit {
   FitSummary summary;
 };
 
-// A 2D circle fitter with its default options (the registry's Circle2Method::fit).
-using Circle2FitFn = Circle2Fit (*)(Points2 points);
+// A 2D circle fitter with its options bound (the registry's Circle2Method::fit): a function, or
+// any callable with state (a closure, a binding's callable). Empty: none.
+using Circle2FitFn = std::function<Circle2Fit(Points2 points)>;
 
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
 enum class Circle2Start { hyper, taubin, kasa, pratt };

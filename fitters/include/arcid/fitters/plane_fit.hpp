@@ -13,6 +13,8 @@
 // then not unique), are degenerate_input.
 #pragma once
 
+#include <functional>
+
 #include "arcid/core/status.hpp"
 #include "arcid/core/types.hpp"
 
@@ -28,7 +30,8 @@ struct PlaneFit {
   int jacobian_rank = 0;
 };
 
-// A plane fitter with its default options (the registry's and the 3D circle fits' currency).
-using PlaneFitFn = PlaneFit (*)(Points3 points);
+// A plane fitter with its options bound (the registry's and the 3D circle fits' currency): a
+// function or any callable with state. Empty: none.
+using PlaneFitFn = std::function<PlaneFit(Points3 points)>;
 
 }  // namespace arcid

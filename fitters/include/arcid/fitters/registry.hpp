@@ -2,12 +2,13 @@
 // self-registering statics). Tests, benchmarks, experiments and the CLI iterate it, so a new
 // method is one source file plus one line in registry.cpp.
 //
-// Users extend arcid without editing it: experiment runners and benchmarks take a
-// std::span<const Circle2Method>, and the built-in list is only the default.
+// Users extend arcid without editing it: experiments and benchmarks take a MethodSet, whose
+// built-in lists are only the default.
 #pragma once
 
 #include <span>
 #include <string>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -33,17 +34,24 @@ struct Invariance {
   bool scaling = true;
 };
 
+// The descriptor of a method, the same for the three kinds (Circle2Method, PlaneMethod,
+// Circle3Method). `fit` is any callable, stateless or not (a function, a closure over options or
+// data, a binding's callable); calling it through the descriptor costs one indirect call, which
+// the benchmarks measure (circle2_call/...). Named variants of a method with other options are
+// entries of their own, "<method>:<variant>" (e.g. "landau:accelerated"), so every loop over a
+// list tests, benchmarks and reports them too. Code decides behaviour from these fields, never
+// from a name.
 struct Circle2Method {
-  std::string_view name;  // CLI and file name, e.g. "hyper"
+  std::string_view name;  // CLI and file name, e.g. "hyper", "lm:kasa-start"
   MethodFamily family;
   int min_points;              // fewer gives too_few_points
   std::string_view reference;  // paper and equation
-  Circle2FitFn fit;            // runs the method with its default options
+  Circle2FitFn fit;            // runs the method with its options
   Invariance invariance{};
   bool geometric_minimum = false;  // converges to the geometric (orthogonal LS) minimum
 };
 
-// Every built-in 2D circle fitter, in a fixed order.
+// Every built-in 2D circle fitter and its named variants, in a fixed order.
 std::span<const Circle2Method> circle2_methods();
 
 // nullptr when no method has that name.
@@ -57,26 +65,25 @@ struct PlaneMethod {
   MethodFamily family;
   int min_points;
   std::string_view reference;
-  PlaneFitFn fit;  // runs the method with its default options
+  PlaneFitFn fit;  // runs the method with its options
+  Invariance invariance{};
+  bool geometric_minimum = false;  // minimises Σ d_i² (orthogonal distances)
 };
 
-// A 3D circle method runs a plane fit, then its circle step. `circle2` is the 2D fitter of a
-// projected:<name> method (nullptr for the others).
-using Circle3FitFn = Circle3Fit (*)(Points3 points, PlaneFitFn plane_fit,
-                                    const Circle2Method* circle2);
+// A 3D circle method runs a plane fit (the given PlaneFitFn), then its circle step.
+using Circle3FitFn = std::function<Circle3Fit(Points3 points, const PlaneFitFn& plane_fit)>;
 
 struct Circle3Method {
   std::string name;  // "constrained", "projected:<2d-name>", "geometric3d"
   MethodFamily family;
   int min_points;
   std::string reference;
-  Circle3FitFn fit_fn;
-  const Circle2Method* circle2 = nullptr;
-
-  // Fits with the given plane method (default options of both steps).
-  Circle3Fit fit(Points3 points, const PlaneMethod& plane) const {
-    return fit_fn(points, plane.fit, circle2);
-  }
+  Circle3FitFn fit;  // e.g. fit(points, plane.fit) for a PlaneMethod `plane`
+  Invariance invariance{};
+  // Converges to the orthogonal-distance minimum in space (for projected:<m>, that of m in the
+  // plane, which is the same for points on a plane).
+  bool geometric_minimum = false;
+  const Circle2Method* circle2 = nullptr;  // the 2D fitter of projected:<name>; else nullptr
 };
 
 // Every built-in plane fitter, in a fixed order.
@@ -93,5 +100,18 @@ std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> c
 std::span<const Circle3Method> circle3_methods();
 const Circle3Method* find_circle3_method(
     std::string_view name, std::span<const Circle3Method> methods = circle3_methods());
+
+// The methods an experiment or benchmark compares: the built-in lists by default; a project
+// passes its own (built-ins plus its descriptors). The caller owns the lists, which must outlive
+// every use of the set.
+struct MethodSet {
+  std::span<const Circle2Method> circle2 = circle2_methods();
+  std::span<const PlaneMethod> plane = plane_methods();
+  // 3D circle methods besides the ones derived from `circle2` (see circle3()).
+  std::span<const Circle3Method> extra_circle3 = {};
+
+  // make_circle3_methods(circle2), then extra_circle3. The entries point into `circle2`.
+  [[nodiscard]] std::vector<Circle3Method> circle3() const;
+};
 
 }  // namespace arcid

@@ -16,7 +16,7 @@ struct Circle3ProjectedOptions {
 // and the 2D centre maps back as c = p₁' + x_c a + y_c o. Using p₁' rather than the seed's p₁
 // keeps the centre on the plane when p₁ is noisy. Any 2D fitter works; its status (e.g.
 // too_few_points below its minimum) is passed through.
-Circle3Fit fit_circle3_projected(Points3 points, Circle2FitFn circle2_fit,
+Circle3Fit fit_circle3_projected(Points3 points, const Circle2FitFn& circle2_fit,
                                  const Circle3ProjectedOptions& options = {});
 
 }  // namespace arcid

@@ -1,6 +1,8 @@
-// Shared prologue/epilogue of the 2D fitters (internal): validate → normalize → fit → check →
-// denormalize. Each fitter supplies only its kernel, which works in normalized coordinates
-// (centroid at 0, rms radius 1), so thresholds inside kernels are relative by construction.
+// The prologue/epilogue every 2D fitter runs, built-in or a user's: check the options → validate
+// the points → normalize → kernel → check the circle → denormalize. A fitter supplies only its
+// kernel, which works in normalized coordinates (centroid at 0, rms radius 1), so thresholds
+// inside kernels are relative by construction; the guarantees of circle2_fit.hpp (a status for
+// every outcome, NaN when nothing is written, no collinear "circle") then hold for it too.
 #pragma once
 
 #include <Eigen/Core>
