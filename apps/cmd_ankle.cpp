@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 #include "commands.hpp"
 
 namespace arcid::cli {

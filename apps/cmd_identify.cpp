@@ -9,7 +9,7 @@
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
 #include "arcid/core/units.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
 #include "fit3d_json.hpp"

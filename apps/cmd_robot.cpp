@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 #include "commands.hpp"
 #include "json_io.hpp"
 
@@ -326,7 +326,7 @@ Transform3 rigid_transform_from(const json& rows, const std::string& path) {
 // "stj": {...}}}) plus two optional blocks this command defines:
 //   "units": "mm" | "m"   the input's length unit (default `default_units`);
 //   "frame": {"sole_T_input": 4×4 rows}   the rigid transform from the input (digitizer) frame
-//     into the sole frame of robot_tuning.hpp, translation in the input's unit, or
+//     into the sole frame of robot/tuning.hpp, translation in the input's unit, or
 //   "frame": {"heel": p, "toe": p, "medial": p}   three digitized sole landmarks defining it
 //     (sole_frame_from_landmarks); default identity: the input is in the sole frame.
 PatientAxes read_patient_axes(const std::string& path, const std::string& default_units) {

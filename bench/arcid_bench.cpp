@@ -44,7 +44,7 @@
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/bench/benchmarks.hpp"
 #include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/moments.hpp"

@@ -24,6 +24,6 @@ arcid_add_module(fitters
     src/circle3/projected.cpp
     src/circle3/geometric3d.cpp
     src/observability.cpp
-    src/axis.cpp
+    src/two_axis_identification.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS Ceres::ceres)

@@ -1,6 +1,8 @@
+# Shared geometry (transforms, rotations, D-H chains; unit-free) at the top; ankle/ is the ankle
+# model and its workspace (mm, degrees), robot/ the 2-DOF ankle robot (m, rad).
 arcid_add_module(kinematics
-  SOURCES src/transform.cpp src/dh_chain.cpp src/rotation.cpp src/ankle_model.cpp
-          src/ankle_workspace.cpp
-          src/robot_geometry.cpp src/robot_kinematics.cpp src/robot_jacobian.cpp
-          src/robot_design.cpp src/robot_tuning.cpp src/robot_trajectory.cpp
+  SOURCES src/transform.cpp src/dh_chain.cpp src/rotation.cpp
+          src/ankle/model.cpp src/ankle/workspace.cpp
+          src/robot/geometry.cpp src/robot/kinematics.cpp src/robot/jacobian.cpp
+          src/robot/design.cpp src/robot/tuning.cpp src/robot/trajectory.cpp
   PUBLIC_DEPS arcid::core)

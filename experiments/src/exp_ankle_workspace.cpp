@@ -8,7 +8,7 @@
 #include <chrono>
 
 #include "arcid/experiments/output.hpp"
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {

@@ -6,8 +6,8 @@
 #include <chrono>
 
 #include "arcid/experiments/output.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {

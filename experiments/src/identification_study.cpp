@@ -6,7 +6,7 @@
 
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/kcr.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace arcid::exp {

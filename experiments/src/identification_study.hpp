@@ -9,7 +9,7 @@
 
 #include "arcid/experiments/experiment.hpp"
 #include "arcid/experiments/records.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 
 namespace arcid::exp {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "arcid/core/units.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/kinematics/transform.hpp"
 #include "arcs.hpp"
 #include "arcs3.hpp"

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/karimaki.hpp"

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {

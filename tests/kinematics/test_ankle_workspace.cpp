@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 
 namespace arcid {
 namespace {

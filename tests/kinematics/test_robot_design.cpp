@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 namespace arcid {
 namespace {

@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_jacobian.hpp"
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {

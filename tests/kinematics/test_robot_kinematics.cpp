@@ -9,9 +9,9 @@
 
 #include "arcid/core/units.hpp"
 #include "arcid/kinematics/dh_chain.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
-#include "arcid/kinematics/robot_jacobian.hpp"
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {

@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_jacobian.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {

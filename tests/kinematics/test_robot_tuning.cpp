@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 
 namespace arcid {
 namespace {

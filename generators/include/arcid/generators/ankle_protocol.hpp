@@ -16,7 +16,7 @@
 #include "arcid/core/lines.hpp"
 #include "arcid/generators/arcs.hpp"
 #include "arcid/generators/noise.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
 
 namespace arcid::gen {
 

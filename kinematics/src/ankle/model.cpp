@@ -1,5 +1,5 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
 
 #include <cmath>
 #include <numbers>

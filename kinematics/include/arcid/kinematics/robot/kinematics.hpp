@@ -1,5 +1,5 @@
 // Position kinematics of the 2-DOF ankle robot (dissertation §3.1, eq. 2; KINEMATICS.md §2.1,
-// §2.3). Frames, units and signs as in robot_geometry.hpp: metres, radians, base frame O_b;
+// §2.3). Frames, units and signs as in robot/geometry.hpp: metres, radians, base frame O_b;
 // joint angles q = (θ_dp, θ_ie) measured from the neutral (standing) pose.
 //
 // Two equal forms of the platform pose base_T_platform(q):
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "arcid/kinematics/dh_chain.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 #include "arcid/kinematics/transform.hpp"
 
 namespace arcid {

@@ -1,12 +1,12 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
 
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 namespace arcid {
 

@@ -1,5 +1,5 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 namespace arcid {
 

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 #include "arcid/kinematics/transform.hpp"
 
 namespace arcid {

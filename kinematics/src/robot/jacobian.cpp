@@ -1,4 +1,4 @@
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 
 namespace arcid {
 

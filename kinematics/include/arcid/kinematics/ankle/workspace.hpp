@@ -4,7 +4,7 @@
 //
 // Units and frames: positions in millimetres in the seed's table axes, relative to P_f at
 // standing: X = −y (anterior), Y = +z (medial for the right foot), Z = −x (up), with x, y, z the
-// shank (knee) frame of ankle_model.hpp (the mapping of KINEMATICS.md 1.3). Orientations in
+// shank (knee) frame of ankle/model.hpp (the mapping of KINEMATICS.md 1.3). Orientations in
 // degrees, R = Rz(yaw)·Ry(pitch)·Rx(roll) of the foot frame in the shank frame (knee-frame
 // labels, KINEMATICS.md 1.2).
 //
@@ -26,7 +26,7 @@
 #include <array>
 
 #include "arcid/core/types.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
 
 namespace arcid {
 

@@ -27,9 +27,9 @@
 #include <string_view>
 
 #include "arcid/core/types.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 #include "arcid/kinematics/transform.hpp"
 
 namespace arcid {

@@ -17,8 +17,8 @@
 
 #include <vector>
 
-#include "arcid/kinematics/robot_geometry.hpp"
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 
 namespace arcid {
 

@@ -1,12 +1,12 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_design.hpp"
+#include "arcid/kinematics/robot/design.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 namespace arcid {
 

@@ -13,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
-#include "arcid/kinematics/robot_kinematics.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/kinematics/robot/kinematics.hpp"
 
 namespace arcid {
 

@@ -1,4 +1,4 @@
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 
 #include <algorithm>
 #include <cmath>

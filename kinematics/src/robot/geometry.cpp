@@ -1,5 +1,5 @@
 #include "arcid/core/units.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
