@@ -6,9 +6,9 @@
 
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
-#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "commands.hpp"
 #include "fit3d_json.hpp"
 #include "json_io.hpp"

@@ -9,8 +9,8 @@
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
 #include "arcid/core/units.hpp"
-#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "commands.hpp"
 #include "fit3d_json.hpp"
 #include "json_io.hpp"
@@ -18,7 +18,6 @@
 
 namespace arcid::cli {
 namespace {
-
 
 std::string_view kind_name(LinePairKind kind) {
   switch (kind) {
@@ -35,14 +34,16 @@ std::string_view kind_name(LinePairKind kind) {
 }
 
 nlohmann::ordered_json dh_json(const char* joint, const DhParameters& p, const DhParameters& sd) {
-  return {
-      {"joint", joint},
-      {"theta_deg", p.theta * kDegreesPerRadian},
-      {"d", p.d},
-      {"a", p.a},
-      {"alpha_deg", p.alpha * kDegreesPerRadian},
-      {"sd",
-       {{"theta_deg", sd.theta * kDegreesPerRadian}, {"d", sd.d}, {"a", sd.a}, {"alpha_deg", sd.alpha * kDegreesPerRadian}}}};
+  return {{"joint", joint},
+          {"theta_deg", p.theta * kDegreesPerRadian},
+          {"d", p.d},
+          {"a", p.a},
+          {"alpha_deg", p.alpha * kDegreesPerRadian},
+          {"sd",
+           {{"theta_deg", sd.theta * kDegreesPerRadian},
+            {"d", sd.d},
+            {"a", sd.a},
+            {"alpha_deg", sd.alpha * kDegreesPerRadian}}}};
 }
 
 nlohmann::ordered_json fit_json(const AxisEstimate& e, Points3 points) {
@@ -151,16 +152,17 @@ void add_identify_command(CLI::App& app, int& exit_code) {
                 << v(id.uaj.axis.direction) << " (±" << id.uaj.direction_sd * kDegreesPerRadian
                 << "°)\nSTJ       point " << v(id.stj.axis.point) << " direction "
                 << v(id.stj.axis.direction) << " (±" << id.stj.direction_sd * kDegreesPerRadian
-                << "°)\nangle     " << id.angle * kDegreesPerRadian << "° ± " << id.angle_sd * kDegreesPerRadian
-                << "°\ndistance  " << id.distance << " ± " << id.distance_sd << " ("
-                << kind_name(id.common_normal.kind) << ")\n";
+                << "°)\nangle     " << id.angle * kDegreesPerRadian << "° ± "
+                << id.angle_sd * kDegreesPerRadian << "°\ndistance  " << id.distance << " ± "
+                << id.distance_sd << " (" << kind_name(id.common_normal.kind) << ")\n";
       const char* names[] = {"UAJ->STJ", "STJ->mark"};
       for (int r = 0; r < 2; ++r) {
         const DhParameters& p = id.dh[r];
         const DhParameters& s = id.dh_sd[r];
-        std::cout << "D-H " << names[r] << "  theta " << p.theta * kDegreesPerRadian << "° ± " << s.theta * kDegreesPerRadian
-                  << "°, d " << p.d << " ± " << s.d << ", a " << p.a << " ± " << s.a << ", alpha "
-                  << p.alpha * kDegreesPerRadian << "° ± " << s.alpha * kDegreesPerRadian << "°\n";
+        std::cout << "D-H " << names[r] << "  theta " << p.theta * kDegreesPerRadian << "° ± "
+                  << s.theta * kDegreesPerRadian << "°, d " << p.d << " ± " << s.d << ", a " << p.a
+                  << " ± " << s.a << ", alpha " << p.alpha * kDegreesPerRadian << "° ± "
+                  << s.alpha * kDegreesPerRadian << "°\n";
       }
       std::cout << "O4        UAJ " << id.uaj.observability.o4 << ", STJ "
                 << id.stj.observability.o4 << '\n';

@@ -500,10 +500,10 @@ void add_robot_command(CLI::App& app, int& exit_code) {
                   << g.d2_range.lo << ", " << g.d2_range.hi << "])\n"
                   << "foot        turned " << t.foot_rotation / kRadiansPerDegree
                   << " deg about the vertical, slid " << t.foot_offset.x() << " m along x_p\n"
-                  << "UAJ         " << t.uaj.angle / kRadiansPerDegree << " deg, distance " << t.uaj.distance
-                  << " m (max " << t.uaj.max_distance << " m)\n"
-                  << "STJ         " << t.stj.angle / kRadiansPerDegree << " deg, distance " << t.stj.distance
-                  << " m (max " << t.stj.max_distance << " m)\n\n"
+                  << "UAJ         " << t.uaj.angle / kRadiansPerDegree << " deg, distance "
+                  << t.uaj.distance << " m (max " << t.uaj.max_distance << " m)\n"
+                  << "STJ         " << t.stj.angle / kRadiansPerDegree << " deg, distance "
+                  << t.stj.distance << " m (max " << t.stj.max_distance << " m)\n\n"
                   << "design check at this setting:\n";
         print_design(std::cout, t.design, with_settings(g, t.d1, t.d2), o.design);
       }

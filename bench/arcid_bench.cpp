@@ -40,22 +40,21 @@
 #include <string>
 #include <vector>
 
+#include "arcid/bench/benchmarks.hpp"
 #include "arcid/core/lines.hpp"
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/runner.hpp"
 #include "arcid/experiments/version.hpp"
-#include "arcid/fitters/two_axis_identification.hpp"
-#include "arcid/bench/benchmarks.hpp"
 #include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 #include "arcid/generators/arcs.hpp"
 
 namespace {
 
 using namespace arcid;
-
 
 struct Scenario2 {
   const char* name;
@@ -154,9 +153,8 @@ void register_call() {
   benchmark::RegisterBenchmark("call/direct/20", [run](benchmark::State& state) {
     run(state, [](Points2 p) { return fit_circle_kasa(p); });
   });
-  benchmark::RegisterBenchmark("call/descriptor/20", [run, &kasa](benchmark::State& state) {
-    run(state, kasa.fit);
-  });
+  benchmark::RegisterBenchmark("call/descriptor/20",
+                               [run, &kasa](benchmark::State& state) { run(state, kasa.fit); });
 }
 
 // Counters: normal_error = angle (rad) between the fitted normal and the true axis.

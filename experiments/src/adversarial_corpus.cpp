@@ -1,5 +1,5 @@
-#include "arcid/core/units.hpp"
 #include "arcid/experiments/adversarial_corpus.hpp"
+#include "arcid/core/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

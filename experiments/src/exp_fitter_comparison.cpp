@@ -16,7 +16,6 @@
 namespace arcid::exp {
 namespace {
 
-
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   std::vector<Circle2Cell> cells;
   for (const int n : {20, 50, 100}) {

@@ -13,7 +13,6 @@
 namespace arcid::exp {
 namespace {
 
-
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   const std::vector<double> sigmas{1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
   const std::vector<double> spans{10, 30, 60, 120, 240, 360};

@@ -9,8 +9,8 @@
 
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/experiments/output.hpp"
-#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/observability.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 #include "experiments_list.hpp"
 #include "identification_study.hpp"

@@ -6,12 +6,11 @@
 
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/kcr.hpp"
-#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 namespace arcid::exp {
 namespace {
-
 
 // One identification pipeline: a plane method and a circle method (DESIGN.md names).
 struct Pipeline {
@@ -61,7 +60,8 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
   measure_axis_errors(id.stj, t.ie, sigma, r);
-  r.extra[uaj_angle] = angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kDegreesPerRadian;
+  r.extra[uaj_angle] =
+      angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kDegreesPerRadian;
   r.extra[uaj_distance] = distance_to_line(t.dp.truth.center, id.uaj.axis);
   r.extra[a_error] = std::abs(id.distance - std::abs(t.true_uaj_to_stj.a));
   const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kDegreesPerRadian;

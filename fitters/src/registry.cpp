@@ -39,10 +39,11 @@ Circle2Fit lm_kasa_start(Points2 points) {
   return fit_circle_lm(points, {.start = Circle2Start::kasa});
 }
 Circle2Fit trust_region_dogleg(Points2 points) {
-  return fit_circle_trust_region(points,
-                                 {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
+  return fit_circle_trust_region(points, {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
 }
-Circle2Fit riemann_weighted(Points2 points) { return fit_circle_riemann(points, {.weighted = true}); }
+Circle2Fit riemann_weighted(Points2 points) {
+  return fit_circle_riemann(points, {.weighted = true});
+}
 
 constexpr Invariance kFullyInvariant{};
 // Karimäki and Riemann are not invariant as published (the estimate depends on the reference

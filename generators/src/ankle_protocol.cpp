@@ -1,12 +1,11 @@
-#include "arcid/core/units.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
+#include "arcid/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace arcid::gen {
 namespace {
-
 
 // One arc of the marker: `pose(t_deg)` gives the joint angles at the k-th angle of the range.
 template <typename Pose>

@@ -6,10 +6,10 @@ namespace arcid {
 namespace {
 
 TEST(FitStatus, RoundTripsThroughStrings) {
-  for (const auto s : {FitStatus::ok, FitStatus::max_iterations, FitStatus::too_few_points,
-                       FitStatus::non_finite_input, FitStatus::degenerate_input,
-                       FitStatus::numerical_failure, FitStatus::invalid_options,
-                       FitStatus::not_run}) {
+  for (const auto s :
+       {FitStatus::ok, FitStatus::max_iterations, FitStatus::too_few_points,
+        FitStatus::non_finite_input, FitStatus::degenerate_input, FitStatus::numerical_failure,
+        FitStatus::invalid_options, FitStatus::not_run}) {
     const auto back = fit_status_from_string(to_string(s));
     ASSERT_TRUE(back.has_value()) << to_string(s);
     EXPECT_EQ(*back, s);

@@ -136,7 +136,8 @@ TEST(IdentifyTwoAxes, IntersectingAxes) {
   c.row0.a = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66),
+                        c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::intersecting);
   EXPECT_NEAR(id.distance, 0.0, kLength);
@@ -149,7 +150,8 @@ TEST(IdentifyTwoAxes, ParallelAxes) {
   c.row0.alpha = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66),
+                        c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::parallel);
   EXPECT_NEAR(id.angle, 0.0, kAngle);

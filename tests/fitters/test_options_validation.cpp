@@ -7,7 +7,6 @@
 #include <numbers>
 #include <string>
 
-#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/karimaki.hpp"
@@ -25,6 +24,7 @@
 #include "arcid/fitters/plane/lm.hpp"
 #include "arcid/fitters/plane/svd.hpp"
 #include "arcid/fitters/plane/tsvd_gn.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcs.hpp"
 #include "arcs3.hpp"
 

@@ -33,8 +33,8 @@ TEST(AnkleProtocol, SimulatedProtocolGroundTruth) {
   ASSERT_EQ(trial.dp.points.cols(), 66);
   ASSERT_EQ(trial.ie.points.cols(), 41);
   // linspace(−40, 30, 66) and −20..20° in 1° steps.
-  ARCID_EXPECT_NEAR(trial.dp.true_angles, Eigen::VectorXd::LinSpaced(66, -40, 30) * kRadiansPerDegree,
-                    1e-15);
+  ARCID_EXPECT_NEAR(trial.dp.true_angles,
+                    Eigen::VectorXd::LinSpaced(66, -40, 30) * kRadiansPerDegree, 1e-15);
   EXPECT_NEAR(trial.ie.true_angles(1) - trial.ie.true_angles(0), kRadiansPerDegree, 1e-15);
   // Each arc is a circle about its true axis.
   EXPECT_LE(max_circle_distance(trial.dp.points, trial.dp.truth), kExact);

@@ -175,7 +175,8 @@ TEST(AnkleModel, LeftFootIsTheMirrorImageOfTheRight) {
 TEST(AnkleModel, UajToStjRowIsTheChainRowAtThePose) {
   const AnkleModel model;
   const DhParameters row = model.uaj_to_stj(10.0);
-  EXPECT_NEAR(row.theta, model.dh_chain().links[1].parameters.theta + 10.0 * kRadiansPerDegree, kTight);
+  EXPECT_NEAR(row.theta, model.dh_chain().links[1].parameters.theta + 10.0 * kRadiansPerDegree,
+              kTight);
   // a is the common-normal distance of the two axis lines; α their signed angle.
   const CommonNormal cn = common_normal(model.uaj(), model.stj(10.0));
   EXPECT_NEAR(row.a, cn.distance, kTight);

@@ -10,7 +10,6 @@
 namespace arcid {
 namespace {
 
-
 // The compass search stops at steps of 1e-6°; near an extreme on a smooth function the value
 // is then within ~1e-6 of the optimum (first order on the boundary, second order inside).
 constexpr double kRefined = 1e-5;

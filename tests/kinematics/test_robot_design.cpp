@@ -12,7 +12,6 @@
 namespace arcid {
 namespace {
 
-
 TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
   const DesignCheck c = run_design_check(seed_robot_geometry());
   const SeedDesignValues seed;
@@ -64,8 +63,9 @@ TEST(RobotDesign, LegLengthExtremesAreThoseOfTheGrid) {
   const RobotGeometry g = seed_robot_geometry();
   const DesignCheck c = run_design_check(g);
   const auto lengths_at = [&](const DesignPose& p) {
-    return leg_lengths(with_settings(g, p.d1, p.d2),
-                       Eigen::Vector2d(p.theta_dp_deg * kRadiansPerDegree, p.theta_ie_deg * kRadiansPerDegree));
+    return leg_lengths(
+        with_settings(g, p.d1, p.d2),
+        Eigen::Vector2d(p.theta_dp_deg * kRadiansPerDegree, p.theta_ie_deg * kRadiansPerDegree));
   };
   EXPECT_EQ(lengths_at(c.at_shortest).minCoeff(), c.leg_length.lo);
   EXPECT_EQ(lengths_at(c.at_longest).maxCoeff(), c.leg_length.hi);
@@ -88,10 +88,9 @@ TEST(RobotDesign, SingularCurveInsideTheWorkspace) {
       // The reported crossing is a root of det J_q (bisected to ~1e-14°; det' ~ 1e-2 m²/rad).
       const double dp = s.crossing_theta_dp_deg[0];
       const RobotGeometry gs = with_settings(g, s.d1, s.d2);
-      EXPECT_LT(
-          std::abs(
-              robot_state(gs, Eigen::Vector2d(dp * kRadiansPerDegree, 0)).constrained_jacobian.determinant()),
-          1e-12);
+      EXPECT_LT(std::abs(robot_state(gs, Eigen::Vector2d(dp * kRadiansPerDegree, 0))
+                             .constrained_jacobian.determinant()),
+                1e-12);
       EXPECT_GT(dp, 0.0);
       EXPECT_LT(dp, 30.0);
     }

@@ -177,7 +177,8 @@ TEST(RobotJacobian, DeterminantChangesSignInsideTheWorkspace) {
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     const RobotGeometry g = geometry(r, 0.0483, 0.0729);
     const double at0 = robot_state(g, {0, 0}).constrained_jacobian.determinant();
-    const double at30 = robot_state(g, {30 * kRadiansPerDegree, 0}).constrained_jacobian.determinant();
+    const double at30 =
+        robot_state(g, {30 * kRadiansPerDegree, 0}).constrained_jacobian.determinant();
     EXPECT_LT(at0 * at30, 0.0) << to_string(r);
   }
 }

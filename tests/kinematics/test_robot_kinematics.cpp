@@ -123,8 +123,10 @@ double dh_tolerance(const DhChain& chain) {
 
 TEST(RobotChain, DhFormEqualsRotationsAboutLines) {
   boost::random::mt19937_64 engine(20261213);
-  boost::random::uniform_real_distribution<double> dp(-40 * kRadiansPerDegree, 30 * kRadiansPerDegree);
-  boost::random::uniform_real_distribution<double> ie(-20 * kRadiansPerDegree, 20 * kRadiansPerDegree);
+  boost::random::uniform_real_distribution<double> dp(-40 * kRadiansPerDegree,
+                                                      30 * kRadiansPerDegree);
+  boost::random::uniform_real_distribution<double> ie(-20 * kRadiansPerDegree,
+                                                      20 * kRadiansPerDegree);
   boost::random::uniform_real_distribution<double> d1(0.035, 0.056), d2(0.054, 0.093);
   for (StjReading r : {StjReading::literal, StjReading::elevation, StjReading::projections}) {
     for (int trial = 0; trial < 2000; ++trial) {
@@ -190,7 +192,8 @@ TEST(RobotForwardProblem, RoundTripOverTheWorkspace) {
         const ConstrainedBounds cb = constrained_bounds(robot_state(g, q));
         if (cb.sigma_min < 1e-3) continue;  // on the singular curve the angles are not unique
         ForwardOptions options;
-        options.initial_guess = q + Eigen::Vector2d(0.5 * kRadiansPerDegree, -0.5 * kRadiansPerDegree);
+        options.initial_guess =
+            q + Eigen::Vector2d(0.5 * kRadiansPerDegree, -0.5 * kRadiansPerDegree);
         const ForwardSolution s = solve_forward(g, leg_lengths(g, q), options);
         ASSERT_TRUE(s.status == RobotStatus::ok || s.status == RobotStatus::multiple_solutions)
             << to_string(s.status) << " at " << dp << ", " << ie;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometric.hpp"
 #include "arcid/fitters/circle2/run_fit.hpp"
+#include "geometric.hpp"
 #include "start.hpp"
 
 namespace arcid {

@@ -39,7 +39,8 @@ double mean_chi2(const Eigen::Matrix4d& M, double rho, double phi, double d) {
 
 }  // namespace
 
-KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const Circle2KarimakiOptions& options) {
+KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
+                                                const Circle2KarimakiOptions& options) {
   Normalized result;
   Eigen::Index origin_index = 0;
   KarimakiFit out;

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "geometric.hpp"
 #include "arcid/fitters/circle2/run_fit.hpp"
+#include "geometric.hpp"
 #include "start.hpp"
 
 namespace arcid {

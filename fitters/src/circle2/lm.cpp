@@ -3,8 +3,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 
-#include "geometric.hpp"
 #include "arcid/fitters/circle2/run_fit.hpp"
+#include "geometric.hpp"
 #include "start.hpp"
 
 namespace arcid {

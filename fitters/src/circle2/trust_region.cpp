@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometric.hpp"
 #include "arcid/fitters/circle2/run_fit.hpp"
+#include "geometric.hpp"
 #include "start.hpp"
 
 namespace arcid {
@@ -58,9 +58,10 @@ Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptio
     problem.SetParameterLowerBound(theta, 2, 0.0);  // R ≤ 0 is never a circle
 
     ceres::Solver::Options solver;
-    solver.trust_region_strategy_type = options.strategy == Circle2TrustRegionOptions::Strategy::dogleg
-                                            ? ceres::DOGLEG
-                                            : ceres::LEVENBERG_MARQUARDT;
+    solver.trust_region_strategy_type =
+        options.strategy == Circle2TrustRegionOptions::Strategy::dogleg
+            ? ceres::DOGLEG
+            : ceres::LEVENBERG_MARQUARDT;
     solver.linear_solver_type = ceres::DENSE_QR;
     // Ceres tests max_j |g_j| with g = Jᵀr of ½Σr², i.e. n times our per-point gradient.
     const double n = static_cast<double>(q.cols());

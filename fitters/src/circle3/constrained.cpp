@@ -25,68 +25,66 @@ double sphere_cost(const Eigen::Matrix3Xd& q, const Eigen::Vector3d& c, double r
 }  // namespace
 
 Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptions& options) {
-  return detail::run_circle3_fit(
-      points, options, [&options](const detail::Circle3KernelInput& in) {
-        const Eigen::Matrix3Xd q = in.normalization.apply(in.points);
-        const Plane3 plane = detail::normalize_plane(in.plane, in.normalization);
-        const Eigen::Vector3d& n = plane.normal;
-        // Start: centroid (the origin here) moved onto the plane; R = rms distance to it.
-        Eigen::Vector3d c = n * plane.offset;
-        double r = std::sqrt((q.colwise() - c).colwise().squaredNorm().mean());
-        double cost = sphere_cost(q, c, r);
-        int iterations = 0;
-        bool converged = cost <= kExactCost;
-        Circle3Fit fit;
-        while (!converged && iterations < options.max_iterations) {
-          ++iterations;
-          const Eigen::Index m = q.cols();
-          Eigen::MatrixXd Js(m, 4);
-          Eigen::VectorXd e(m);
-          for (Eigen::Index i = 0; i < m; ++i) {
-            const Eigen::Vector3d w = q.col(i) - c;
-            Js.row(i) << -2.0 * w.transpose(), -2.0 * r;
-            e[i] = w.squaredNorm() - r * r;
-          }
-          Eigen::Matrix<double, 5, 5> kkt = Eigen::Matrix<double, 5, 5>::Zero();
-          kkt.topLeftCorner<4, 4>() = Js.transpose() * Js;
-          kkt.block<1, 3>(4, 0) = n.transpose();
-          kkt.block<3, 1>(0, 4) = n;
-          Eigen::Matrix<double, 5, 1> rhs;
-          rhs << -Js.transpose() * e, -(n.dot(c) - plane.offset);
-          const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(kkt);
-          if (!lu.isInvertible()) {
-            fit.summary = fit_failure(FitStatus::numerical_failure, "singular KKT system (eq. 11)",
-                                      iterations);
-            return fit;
-          }
-          const Eigen::Vector4d step = lu.solve(rhs).head<4>();
-          double t = 1.0;
-          bool descended = false;
-          for (int halving = 0; halving <= kMaxHalvings; ++halving, t *= 0.5) {
-            const Eigen::Vector3d c_trial = c + t * step.head<3>();
-            const double r_trial = std::abs(r + t * step[3]);  // e_i depends on R² only
-            const double cost_trial = sphere_cost(q, c_trial, r_trial);
-            if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
-              descended = true;
-              c = c_trial;
-              r = r_trial;
-              cost = cost_trial;
-              break;
-            }
-          }
-          converged = !descended || t * step.norm() <= kStepTolerance * (1.0 + c.norm() + r) ||
-                      cost <= kExactCost;
-        }
-        fit.circle.center = in.normalization.unapply(c);
-        fit.circle.normal = in.plane.normal;
-        fit.circle.radius = r * in.normalization.scale;
-        fit.plane = in.plane;
-        fit.summary = converged
-                          ? fit_success("converged (KKT Gauss-Newton, eq. 11)", iterations, cost)
-                          : fit_success("iteration limit reached", iterations, cost,
-                                        FitStatus::max_iterations);
+  return detail::run_circle3_fit(points, options, [&options](const detail::Circle3KernelInput& in) {
+    const Eigen::Matrix3Xd q = in.normalization.apply(in.points);
+    const Plane3 plane = detail::normalize_plane(in.plane, in.normalization);
+    const Eigen::Vector3d& n = plane.normal;
+    // Start: centroid (the origin here) moved onto the plane; R = rms distance to it.
+    Eigen::Vector3d c = n * plane.offset;
+    double r = std::sqrt((q.colwise() - c).colwise().squaredNorm().mean());
+    double cost = sphere_cost(q, c, r);
+    int iterations = 0;
+    bool converged = cost <= kExactCost;
+    Circle3Fit fit;
+    while (!converged && iterations < options.max_iterations) {
+      ++iterations;
+      const Eigen::Index m = q.cols();
+      Eigen::MatrixXd Js(m, 4);
+      Eigen::VectorXd e(m);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const Eigen::Vector3d w = q.col(i) - c;
+        Js.row(i) << -2.0 * w.transpose(), -2.0 * r;
+        e[i] = w.squaredNorm() - r * r;
+      }
+      Eigen::Matrix<double, 5, 5> kkt = Eigen::Matrix<double, 5, 5>::Zero();
+      kkt.topLeftCorner<4, 4>() = Js.transpose() * Js;
+      kkt.block<1, 3>(4, 0) = n.transpose();
+      kkt.block<3, 1>(0, 4) = n;
+      Eigen::Matrix<double, 5, 1> rhs;
+      rhs << -Js.transpose() * e, -(n.dot(c) - plane.offset);
+      const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(kkt);
+      if (!lu.isInvertible()) {
+        fit.summary =
+            fit_failure(FitStatus::numerical_failure, "singular KKT system (eq. 11)", iterations);
         return fit;
-      });
+      }
+      const Eigen::Vector4d step = lu.solve(rhs).head<4>();
+      double t = 1.0;
+      bool descended = false;
+      for (int halving = 0; halving <= kMaxHalvings; ++halving, t *= 0.5) {
+        const Eigen::Vector3d c_trial = c + t * step.head<3>();
+        const double r_trial = std::abs(r + t * step[3]);  // e_i depends on R² only
+        const double cost_trial = sphere_cost(q, c_trial, r_trial);
+        if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
+          descended = true;
+          c = c_trial;
+          r = r_trial;
+          cost = cost_trial;
+          break;
+        }
+      }
+      converged = !descended || t * step.norm() <= kStepTolerance * (1.0 + c.norm() + r) ||
+                  cost <= kExactCost;
+    }
+    fit.circle.center = in.normalization.unapply(c);
+    fit.circle.normal = in.plane.normal;
+    fit.circle.radius = r * in.normalization.scale;
+    fit.plane = in.plane;
+    fit.summary = converged ? fit_success("converged (KKT Gauss-Newton, eq. 11)", iterations, cost)
+                            : fit_success("iteration limit reached", iterations, cost,
+                                          FitStatus::max_iterations);
+    return fit;
+  });
 }
 
 }  // namespace arcid

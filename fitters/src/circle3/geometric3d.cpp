@@ -86,84 +86,83 @@ struct Solution {
 }  // namespace
 
 Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptions& options) {
-  return detail::run_circle3_fit(
-      points, options, [&options](const detail::Circle3KernelInput& in) {
-        Circle3Fit fit;
-        const Normalization3& norm = in.normalization;
-        const Eigen::Matrix3Xd q = norm.apply(in.points);
-        // The start is projected:<start> with the same plane method (which refits the plane:
-        // deterministic, and cheap next to the iteration).
-        const auto solve = [&](const Circle2FitFn& start_fit, Solution& s) -> FitSummary {
-          const Circle3Fit start =
-              fit_circle3_projected(in.points, start_fit, {.plane_fit = options.plane_fit});
-          if (!start.summary.output_written) return start.summary;
-          s.c = (start.circle.center - norm.centroid) / norm.scale;
-          s.n = start.circle.normal.normalized();
-          s.r = start.circle.radius / norm.scale;
-          ceres::Problem problem;
-          for (Eigen::Index i = 0; i < q.cols(); ++i) {
-            problem.AddResidualBlock(new CircleDistance(q.col(i)), nullptr, s.c.data(), s.n.data(),
-                                     &s.r);
-          }
-          problem.SetManifold(s.n.data(), new ceres::SphereManifold<3>());
-          ceres::Solver::Options solver;
-          solver.linear_solver_type = ceres::DENSE_QR;
-          solver.max_num_iterations = options.max_iterations;
-          solver.function_tolerance = kFunctionTolerance;
-          solver.gradient_tolerance = kGradientTolerance;
-          solver.parameter_tolerance = kParameterTolerance;
-          solver.logging_type = ceres::SILENT;
-          solver.minimizer_progress_to_stdout = false;
-          solver.num_threads = 1;
-          ceres::Solve(solver, &problem, &s.summary);
-          return start.summary;
-        };
-        Solution best;
-        const FitSummary start = solve(options.start, best);
-        if (!start.output_written) {
-          fit.summary = start;
-          return fit;
-        }
-        // As in 2D (circle2/geometric.hpp, no_better_than_line): from a start on the wrong side
-        // of a flat sample (Chernov's W example) the iteration runs away towards the best line,
-        // with F decreasing to the line's cost; Ceres then stops on its function tolerance at a
-        // huge circle. A result no better than the line is retried once from the Chernov–Lesort
-        // fit in the plane, which reaches the other side; if that is no better either, the
-        // points are line-like and no finite circle is reported.
-        const double line_cost = best_line_cost(q);
-        const auto line_like = [&](const Solution& s) { return !(s.cost() < line_cost); };
-        int iterations = std::max(0, static_cast<int>(best.summary.iterations.size()) - 1);
-        if (best.usable() && line_like(best)) {
-          Solution retry;
-          if (solve(&chernov_lesort_start, retry).output_written && retry.usable()) {
-            iterations += std::max(0, static_cast<int>(retry.summary.iterations.size()) - 1);
-            if (retry.cost() < best.cost()) best = retry;
-          }
-        }
-        if (!best.usable()) {
-          fit.summary = fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations);
-          return fit;
-        }
-        if (line_like(best)) {
-          fit.summary = fit_failure(
-              FitStatus::degenerate_input,
-              "no finite circle: the geometric fit runs away to, or fits worse than, a line",
-              iterations);
-          return fit;
-        }
-        const Eigen::Vector3d n = best.n.normalized();
-        const Eigen::Vector3d center = norm.unapply(best.c);
-        fit.plane = canonical_plane(n, n.dot(center));
-        fit.circle.center = center;
-        fit.circle.normal = fit.plane.normal;
-        fit.circle.radius = std::abs(best.r) * norm.scale;
-        fit.summary =
-            best.summary.termination_type == ceres::CONVERGENCE
-                ? fit_success("converged (Ceres LM, orthogonal distances)", iterations, best.cost())
-                : fit_success("iteration limit reached", iterations, best.cost(),
-                              FitStatus::max_iterations);
-        return fit;
-      });
+  return detail::run_circle3_fit(points, options, [&options](const detail::Circle3KernelInput& in) {
+    Circle3Fit fit;
+    const Normalization3& norm = in.normalization;
+    const Eigen::Matrix3Xd q = norm.apply(in.points);
+    // The start is projected:<start> with the same plane method (which refits the plane:
+    // deterministic, and cheap next to the iteration).
+    const auto solve = [&](const Circle2FitFn& start_fit, Solution& s) -> FitSummary {
+      const Circle3Fit start =
+          fit_circle3_projected(in.points, start_fit, {.plane_fit = options.plane_fit});
+      if (!start.summary.output_written) return start.summary;
+      s.c = (start.circle.center - norm.centroid) / norm.scale;
+      s.n = start.circle.normal.normalized();
+      s.r = start.circle.radius / norm.scale;
+      ceres::Problem problem;
+      for (Eigen::Index i = 0; i < q.cols(); ++i) {
+        problem.AddResidualBlock(new CircleDistance(q.col(i)), nullptr, s.c.data(), s.n.data(),
+                                 &s.r);
+      }
+      problem.SetManifold(s.n.data(), new ceres::SphereManifold<3>());
+      ceres::Solver::Options solver;
+      solver.linear_solver_type = ceres::DENSE_QR;
+      solver.max_num_iterations = options.max_iterations;
+      solver.function_tolerance = kFunctionTolerance;
+      solver.gradient_tolerance = kGradientTolerance;
+      solver.parameter_tolerance = kParameterTolerance;
+      solver.logging_type = ceres::SILENT;
+      solver.minimizer_progress_to_stdout = false;
+      solver.num_threads = 1;
+      ceres::Solve(solver, &problem, &s.summary);
+      return start.summary;
+    };
+    Solution best;
+    const FitSummary start = solve(options.start, best);
+    if (!start.output_written) {
+      fit.summary = start;
+      return fit;
+    }
+    // As in 2D (circle2/geometric.hpp, no_better_than_line): from a start on the wrong side
+    // of a flat sample (Chernov's W example) the iteration runs away towards the best line,
+    // with F decreasing to the line's cost; Ceres then stops on its function tolerance at a
+    // huge circle. A result no better than the line is retried once from the Chernov–Lesort
+    // fit in the plane, which reaches the other side; if that is no better either, the
+    // points are line-like and no finite circle is reported.
+    const double line_cost = best_line_cost(q);
+    const auto line_like = [&](const Solution& s) { return !(s.cost() < line_cost); };
+    int iterations = std::max(0, static_cast<int>(best.summary.iterations.size()) - 1);
+    if (best.usable() && line_like(best)) {
+      Solution retry;
+      if (solve(&chernov_lesort_start, retry).output_written && retry.usable()) {
+        iterations += std::max(0, static_cast<int>(retry.summary.iterations.size()) - 1);
+        if (retry.cost() < best.cost()) best = retry;
+      }
+    }
+    if (!best.usable()) {
+      fit.summary = fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations);
+      return fit;
+    }
+    if (line_like(best)) {
+      fit.summary = fit_failure(
+          FitStatus::degenerate_input,
+          "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+          iterations);
+      return fit;
+    }
+    const Eigen::Vector3d n = best.n.normalized();
+    const Eigen::Vector3d center = norm.unapply(best.c);
+    fit.plane = canonical_plane(n, n.dot(center));
+    fit.circle.center = center;
+    fit.circle.normal = fit.plane.normal;
+    fit.circle.radius = std::abs(best.r) * norm.scale;
+    fit.summary =
+        best.summary.termination_type == ceres::CONVERGENCE
+            ? fit_success("converged (Ceres LM, orthogonal distances)", iterations, best.cost())
+            : fit_success("iteration limit reached", iterations, best.cost(),
+                          FitStatus::max_iterations);
+    return fit;
+  });
 }
 
 }  // namespace arcid

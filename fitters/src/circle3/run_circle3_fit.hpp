@@ -13,8 +13,8 @@
 
 namespace arcid::detail {
 
-// As for the 2D fits (arcid/fitters/circle2/run_fit.hpp): beyond 1e12 times the data's spread the curvature
-// has fewer than four significant digits and the points are collinear in practice.
+// As for the 2D fits (arcid/fitters/circle2/run_fit.hpp): beyond 1e12 times the data's spread the
+// curvature has fewer than four significant digits and the points are collinear in practice.
 inline constexpr double kMaxNormalizedRadius3 = 1e12;
 
 inline PlaneFit fit_plane_with(const PlaneFitFn& plane_fit, Points3 points) {

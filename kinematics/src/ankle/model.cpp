@@ -1,12 +1,11 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle/model.hpp"
+#include "arcid/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace arcid {
 namespace {
-
 
 // The knee frame as D-H frame 0: its z (the knee axis) is the first, fixed, "joint" axis.
 const DhFrame kKneeFrame{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(),
@@ -118,7 +117,8 @@ double AnkleModel::uaj_stj_angle_deg() const {
 
 RollPitchYaw AnkleModel::foot_rpy_deg(const AnkleAngles& angles) const {
   const RollPitchYaw rad = roll_pitch_yaw(shank_T_foot(angles).linear());
-  return RollPitchYaw{rad.roll / kRadiansPerDegree, rad.pitch / kRadiansPerDegree, rad.yaw / kRadiansPerDegree};
+  return RollPitchYaw{rad.roll / kRadiansPerDegree, rad.pitch / kRadiansPerDegree,
+                      rad.yaw / kRadiansPerDegree};
 }
 
 }  // namespace arcid

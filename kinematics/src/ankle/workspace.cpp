@@ -1,5 +1,5 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/ankle/workspace.hpp"
+#include "arcid/core/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,6 @@
 
 namespace arcid {
 namespace {
-
 
 // A vector-valued function on a box; each output's minimum and maximum are wanted.
 using Objective = std::function<Eigen::Vector3d(const Eigen::VectorXd&)>;
@@ -51,7 +50,7 @@ void compass_search(const Objective& f, int output, double sense, const Box& box
 
 // Minimum and maximum of each of the three outputs over the box.
 std::array<Interval, 3> box_extremes(const Objective& f, const Box& box, bool refine,
-                                       double tolerance) {
+                                     double tolerance) {
   const Eigen::Index dim = box.lo.size();
   std::array<double, 3> lo_value, hi_value;
   lo_value.fill(std::numeric_limits<double>::infinity());

@@ -1,5 +1,5 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot/design.hpp"
+#include "arcid/core/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,6 @@
 namespace arcid {
 
 namespace {
-
 
 std::vector<double> grid(const Interval& range, double step) {
   // The +1e-9 keeps an end that is a whole number of steps away despite rounding.
@@ -82,7 +81,8 @@ DesignCheck run_design_check(const RobotGeometry& g, const DesignCheckOptions& o
       bool positive = false, negative = false;
       for (double a : dp) {
         for (double e : ie) {
-          const RobotState s = robot_state(gs, Eigen::Vector2d(a * kRadiansPerDegree, e * kRadiansPerDegree));
+          const RobotState s =
+              robot_state(gs, Eigen::Vector2d(a * kRadiansPerDegree, e * kRadiansPerDegree));
           const SeedModeBounds seed = seed_mode_bounds(kinetostatic_matrix(s.inverse_jacobian));
           const ConstrainedBounds cb = constrained_bounds(s);
           const DesignPose pose{a, e, d1, d2};

@@ -1,13 +1,12 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace arcid {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 std::string_view to_string(StjReading reading) {
   switch (reading) {

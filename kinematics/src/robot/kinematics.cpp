@@ -1,5 +1,5 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot/kinematics.hpp"
+#include "arcid/core/units.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -12,7 +12,6 @@
 namespace arcid {
 
 namespace {
-
 
 Transform3 translation(const Eigen::Vector3d& p) {
   Transform3 T = Transform3::Identity();

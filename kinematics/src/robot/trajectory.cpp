@@ -1,5 +1,5 @@
-#include "arcid/core/units.hpp"
 #include "arcid/kinematics/robot/trajectory.hpp"
+#include "arcid/core/units.hpp"
 
 #include <algorithm>
 #include <cmath>

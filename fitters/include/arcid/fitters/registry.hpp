@@ -6,9 +6,9 @@
 // built-in lists are only the default.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
-#include <functional>
 #include <string_view>
 #include <vector>
 

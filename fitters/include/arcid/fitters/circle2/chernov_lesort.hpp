@@ -47,6 +47,7 @@ struct Circle2ChernovLesortOptions {
 // descends to the symmetric saddle centre (0, 1.02), R = 5.12, F = 82), it is restarted once from
 // that line (A = 0), from which it bends to the better side. A result at or beyond a line
 // (|A| → 0, or F not below the line's) is degenerate_input, never ok. Needs 3 points.
-Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options = {});
+Circle2Fit fit_circle_chernov_lesort(Points2 points,
+                                     const Circle2ChernovLesortOptions& options = {});
 
 }  // namespace arcid

@@ -10,8 +10,8 @@ struct Circle2LandauOptions {
   // tolerance below (METHODS.md §2.3); the accelerated variant needs tens. Checked before each
   // step, and an accelerated step takes up to 5 passes, so it may overshoot by up to 4.
   int max_iterations = 200000;
-  // The same gradient rule as the other geometric fits (Circle2LmOptions::gradient_tolerance): stop when
-  // max_j |∂(F/2n)/∂c_j| ≤ tolerance · max(1, R) at R = ⟨r_i⟩, in normalized coordinates.
+  // The same gradient rule as the other geometric fits (Circle2LmOptions::gradient_tolerance): stop
+  // when max_j |∂(F/2n)/∂c_j| ≤ tolerance · max(1, R) at R = ⟨r_i⟩, in normalized coordinates.
   double gradient_tolerance = 1e-12;
   // SQUAREM extrapolation (R. Varadhan, C. Roland, "Simple and globally convergent methods for
   // accelerating the convergence of any EM algorithm", Scand. J. Statist. 35 (2008) 335–353,

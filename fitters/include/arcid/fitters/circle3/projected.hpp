@@ -4,7 +4,7 @@
 namespace arcid {
 
 struct Circle3ProjectedOptions {
-  PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
+  PlaneFitFn plane_fit = nullptr;                                       // nullptr: fit_plane_svd
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // nullptr is the default
 };
 

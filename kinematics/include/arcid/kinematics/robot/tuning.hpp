@@ -86,7 +86,7 @@ struct RobotTuning {
   TuningStatus status = TuningStatus::not_run;
   std::string_view message = "tuning was not run";
   bool output_written = false;  // the settings below are written (ok or clamped); else NaN
-  double d1 = kNaN;  // the settings to use, m
+  double d1 = kNaN;             // the settings to use, m
   double d2 = kNaN;
   double d1_exact = kNaN;  // before clamping, m
   double d2_exact = kNaN;
