@@ -9,19 +9,15 @@ if(NOT ARCID_GIT_REVISION)
 endif()
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
+# One file per experiment, src/exp_<name>.cpp, listed in src/experiments_list.hpp.
+file(GLOB ARCID_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/exp_*.cpp)
 arcid_add_module(experiments
   SOURCES
     src/stats.cpp src/kcr.cpp src/records.cpp src/output.cpp src/runner.cpp
     src/experiment_registry.cpp src/circle2_study.cpp
-    src/exp_fitter_comparison.cpp
-    src/exp_noise_arc_sweep.cpp
-    src/exp_ankle_workspace.cpp
-    src/exp_robot_design.cpp
     src/identification_study.cpp
-    src/exp_identification.cpp
-    src/exp_observability.cpp
     src/adversarial_corpus.cpp
-    src/exp_adversarial.cpp
+    ${ARCID_EXPERIMENT_SOURCES}
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPS arcid::fitters arcid::generators arcid::kinematics nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

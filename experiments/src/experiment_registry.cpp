@@ -6,17 +6,10 @@
 namespace arcid::exp {
 namespace {
 
-// Every experiment, in the order `arcid reproduce` runs them and the report shows them.
-const std::array kExperiments{
-    fitter_comparison_experiment(),
-    noise_arc_sweep_experiment(),
-    identification_simulated_experiment(),
-    identification_experimental_experiment(),
-    observability_experiment(),
-    ankle_workspace_experiment(),
-    robot_design_experiment(),
-    adversarial_experiment(),
-};
+// Every experiment of experiments_list.hpp, in its order.
+#define ARCID_LIST_EXPERIMENT(name) name##_experiment(),
+const std::array kExperiments{ARCID_EXPERIMENTS(ARCID_LIST_EXPERIMENT)};
+#undef ARCID_LIST_EXPERIMENT
 
 }  // namespace
 
