@@ -505,10 +505,16 @@ std::vector<ExpectationOverride> expectation_overrides() {
       {"w_example", "lm", runaway},
       {"w_example", "trust-region", runaway},
       {"w_example", "landau", runaway},
+      // The variants descend the same objective from the same side (or Kasa's, above it too).
+      {"w_example", "lm:kasa-start", runaway},
+      {"w_example", "trust-region:dogleg", runaway},
+      {"w_example", "landau:accelerated", runaway},
       {"arc_5deg_noisy", "kasa",
        finite("Kåsa's fit is biased towards small circles on short noisy arcs (−10 % here)")},
       {"arc_5deg_noisy", "thomas",
        finite("Thomas–Chan minimise Kåsa's objective: the same bias towards small circles")},
+      {"arc_5deg_noisy", "riemann:weighted",
+       finite("the SWFL weights make the residuals Kåsa's algebraic ones: the same bias")},
       {"arc_5deg_noisy", "constrained",
        finite("sphere residuals weigh points like Kåsa's objective: biased on short noisy arcs")},
   };
