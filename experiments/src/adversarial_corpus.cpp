@@ -513,8 +513,6 @@ std::vector<ExpectationOverride> expectation_overrides() {
        finite("Kåsa's fit is biased towards small circles on short noisy arcs (−10 % here)")},
       {"arc_5deg_noisy", "thomas",
        finite("Thomas–Chan minimise Kåsa's objective: the same bias towards small circles")},
-      {"arc_5deg_noisy", "riemann:weighted",
-       finite("the SWFL weights make the residuals Kåsa's algebraic ones: the same bias")},
       {"arc_5deg_noisy", "constrained",
        finite("sphere residuals weigh points like Kåsa's objective: biased on short noisy arcs")},
   };

@@ -41,8 +41,6 @@ Circle2Fit lm_kasa_start(Points2 points) {
 Circle2Fit trust_region_dogleg(Points2 points) {
   return fit_circle_trust_region(points, {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
 }
-Circle2Fit riemann_weighted(Points2 points) {
-  return fit_circle_riemann(points, {.weighted = true});
 }
 
 constexpr Invariance kFullyInvariant{};
@@ -97,10 +95,6 @@ const std::array kCircle2Methods{
     Circle2Method{"trust-region:dogleg", MethodFamily::geometric, 3,
                   "Powell 1970 dogleg trust region (Ceres DOGLEG), residual r_i - R",
                   &trust_region_dogleg, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"riemann:weighted", MethodFamily::algebraic, 3,
-                  "Strandlie, Wroldsen, Fruhwirth & Lillekjendlie 2000, CPC 131:95 (weights "
-                  "(1 + z_i)^2)",
-                  &riemann_weighted, kFullyInvariant},
 };
 
 template <auto Fit>

@@ -178,7 +178,7 @@ TEST(Circle2Options, InvalidRiemannScaleIsAStatus) {
   Circle2RiemannOptions bad;
   bad.mean_square_radius = 0.0;
   const Circle2Fit fit = fit_circle_riemann(test::arc_points(Circle2{{0, 0}, 1}, 0, 2, 10), bad);
-  EXPECT_EQ(fit.summary.status, FitStatus::numerical_failure);
+  EXPECT_EQ(fit.summary.status, FitStatus::invalid_options);
   EXPECT_FALSE(fit.summary.output_written);
 }
 

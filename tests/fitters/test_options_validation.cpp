@@ -108,11 +108,10 @@ TEST(OptionsValidation, NonFiniteOrNegativeTolerancesAreInvalid) {
     expect_invalid_circle(fit_circle_chernov_lesort(p, {.gradient_tolerance = tol}),
                           "chernov-lesort" + t);
   }
-  for (const double lambda : {nan, inf}) {
-    expect_invalid_circle(fit_circle_lm(p, {.initial_lambda = lambda}), "lm initial_lambda");
-    expect_invalid_circle(fit_circle_chernov_lesort(p, {.initial_lambda = lambda}),
-                          "chernov-lesort initial_lambda");
-  }
+  // λ ≤ 0 and NaN are documented to start at the floor (test_fit_termination.cpp); +∞ is not.
+  expect_invalid_circle(fit_circle_lm(p, {.initial_lambda = inf}), "lm initial_lambda");
+  expect_invalid_circle(fit_circle_chernov_lesort(p, {.initial_lambda = inf}),
+                        "chernov-lesort initial_lambda");
 }
 
 TEST(OptionsValidation, AlgebraicFitParametersAreChecked) {

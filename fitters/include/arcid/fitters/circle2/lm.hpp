@@ -17,13 +17,14 @@ struct Circle2LmOptions {
   // (Chernov's CircleFitByLevenbergMarquardtFull), never below 1e-20 (a value ≤ 0 starts there).
   // JᵀJ/n has O(1) entries on normalized data.
   double initial_lambda = 0.01;
-  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0, initial_lambda finite.
+  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0, initial_lambda not +∞ (≤ 0 or NaN
+  // start at the floor, as documented above).
   [[nodiscard]] OptionsError validate() const {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     if (!finite_nonnegative(gradient_tolerance)) {
       return "gradient_tolerance must be finite and non-negative";
     }
-    if (!std::isfinite(initial_lambda)) return "initial_lambda must be finite";
+    if (initial_lambda > std::numeric_limits<double>::max()) return "initial_lambda is infinite";
     return std::nullopt;
   }
 };
