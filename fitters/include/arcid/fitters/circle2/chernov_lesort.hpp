@@ -1,4 +1,5 @@
 #pragma once
+#include "arcid/fitters/circle2/iteration_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 
 namespace arcid {
@@ -19,15 +20,10 @@ struct Circle2ChernovLesortOptions {
   // (as in lm), never below 1e-20. In normalized coordinates A, D and ϑ are all O(1) near the
   // data, so λI is balanced.
   double initial_lambda = 0.01;
-  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0, initial_lambda not +∞ (≤ 0 or NaN
-  // start at the floor, as in lm).
+  // validate_iteration_options; initial_lambda not +∞ (≤ 0 or NaN start at the floor).
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    if (!finite_nonnegative(gradient_tolerance)) {
-      return "gradient_tolerance must be finite and non-negative";
-    }
     if (initial_lambda > std::numeric_limits<double>::max()) return "initial_lambda is infinite";
-    return std::nullopt;
+    return validate_iteration_options(max_iterations, gradient_tolerance);
   }
 };
 

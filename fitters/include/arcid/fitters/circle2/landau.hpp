@@ -1,4 +1,5 @@
 #pragma once
+#include "arcid/fitters/circle2/iteration_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 
 namespace arcid {
@@ -18,13 +19,8 @@ struct Circle2LandauOptions {
   // scheme S3) of Landau's map T, with a fall back to plain T steps whenever an extrapolated
   // point does not decrease F. It has the same fixed points as T, so the same answer.
   bool accelerated = false;
-  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0.
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    if (!finite_nonnegative(gradient_tolerance)) {
-      return "gradient_tolerance must be finite and non-negative";
-    }
-    return std::nullopt;
+    return validate_iteration_options(max_iterations, gradient_tolerance);
   }
 };
 

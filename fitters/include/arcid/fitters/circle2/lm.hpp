@@ -1,4 +1,5 @@
 #pragma once
+#include "arcid/fitters/circle2/iteration_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 
 namespace arcid {
@@ -17,15 +18,10 @@ struct Circle2LmOptions {
   // (Chernov's CircleFitByLevenbergMarquardtFull), never below 1e-20 (a value ≤ 0 starts there).
   // JᵀJ/n has O(1) entries on normalized data.
   double initial_lambda = 0.01;
-  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0, initial_lambda not +∞ (≤ 0 or NaN
-  // start at the floor, as documented above).
+  // validate_iteration_options; initial_lambda not +∞ (≤ 0 or NaN start at the floor).
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    if (!finite_nonnegative(gradient_tolerance)) {
-      return "gradient_tolerance must be finite and non-negative";
-    }
     if (initial_lambda > std::numeric_limits<double>::max()) return "initial_lambda is infinite";
-    return std::nullopt;
+    return validate_iteration_options(max_iterations, gradient_tolerance);
   }
 };
 

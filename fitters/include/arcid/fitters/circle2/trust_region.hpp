@@ -1,4 +1,5 @@
 #pragma once
+#include "arcid/fitters/circle2/iteration_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 
 namespace arcid {
@@ -15,13 +16,8 @@ struct Circle2TrustRegionOptions {
   // a step leaves the cost exactly unchanged, which bounds the accuracy at ~σ·√(ε/λ_min) in
   // normalized units, σ the rms residual and λ_min the flattest curvature of F/2n).
   double gradient_tolerance = 1e-12;
-  // max_iterations ≥ 1, gradient_tolerance finite and ≥ 0.
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    if (!finite_nonnegative(gradient_tolerance)) {
-      return "gradient_tolerance must be finite and non-negative";
-    }
-    return std::nullopt;
+    return validate_iteration_options(max_iterations, gradient_tolerance);
   }
 };
 
