@@ -17,8 +17,8 @@ namespace {
 void add_ranges(CsvTable& t, const std::string& table, const char* names[3],
                 const Interval* computed[3], const Interval* seed[3], const char* unit) {
   for (int i = 0; i < 3; ++i) {
-    t.add(table).add(names[i]).add(unit).add(computed[i]->min).add(computed[i]->max);
-    t.add(seed[i]->min).add(seed[i]->max);
+    t.add(table).add(names[i]).add(unit).add(computed[i]->lo).add(computed[i]->hi);
+    t.add(seed[i]->lo).add(seed[i]->hi);
     t.end_row();
   }
 }
