@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const arcid::PlaneMethod& svd = *arcid::find_plane_method("svd");
   for (const arcid::Circle3Method& method : arcid::circle3_methods()) {
-    const arcid::Circle3Fit fit = method.fit(points, svd);
+    const arcid::Circle3Fit fit = method.fit(points, svd.fit);
     const arcid::Circle3& c = fit.circle;
     if (fit.summary.ok()) {
       require(c.center.allFinite() && is_unit(c.normal) && std::isfinite(c.radius) &&
