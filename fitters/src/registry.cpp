@@ -41,7 +41,6 @@ Circle2Fit lm_kasa_start(Points2 points) {
 Circle2Fit trust_region_dogleg(Points2 points) {
   return fit_circle_trust_region(points, {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
 }
-}
 
 constexpr Invariance kFullyInvariant{};
 // Karimäki and Riemann are not invariant as published (the estimate depends on the reference
