@@ -122,7 +122,7 @@ TEST(Kcr3, MonteCarloOfTheMaximumLikelihoodFitAtSmallNoise) {
   double q_sum = 0.0;
   Eigen::Array<double, 6, 1> ratio_sum = Eigen::Array<double, 6, 1>::Zero();
   for (int t = 0; t < trials; ++t) {
-    const Circle3Fit fit = ml->fit(test::add_noise(exact, sigma, 5000 + t), *plane);
+    const Circle3Fit fit = ml->fit(test::add_noise(exact, sigma, 5000 + t), plane->fit);
     ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
     TrialRecord r;
     compare_with_kcr<6>(circle3_error(truth, fit.circle), K, r);
