@@ -14,7 +14,7 @@ file(GLOB ARCID_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 arcid_add_module(experiments
   SOURCES
     src/stats.cpp src/kcr.cpp src/records.cpp src/output.cpp src/runner.cpp
-    src/experiment_registry.cpp src/circle2_study.cpp
+    src/experiment_registry.cpp src/scenarios.cpp src/circle2_study.cpp
     src/identification_study.cpp
     src/adversarial_corpus.cpp
     ${ARCID_EXPERIMENT_SOURCES}

@@ -3,6 +3,7 @@ arcid_add_module(fitters
     src/registry.cpp
     src/circle2/moments.cpp
     src/circle2/algebraic_svd.cpp
+    src/circle2/algebraic_moments.cpp
     src/circle2/hyper.cpp
     src/circle2/kasa.cpp
     src/circle2/start.cpp
@@ -25,5 +26,18 @@ arcid_add_module(fitters
     src/circle3/geometric3d.cpp
     src/observability.cpp
     src/two_axis_identification.cpp
+    src/rigid_fit.cpp
+    src/axis/axis_data.cpp
+    src/axis/sphere_system.cpp
+    src/axis/symmetric_axis.cpp
+    src/axis/gl.cpp
+    src/axis/bcls.cpp
+    src/axis/geometric_axis.cpp
+    src/axis/sara.cpp
+    src/axis/att.cpp
+    src/axis/mfha.cpp
+    src/axis/two_axis_fit.cpp
+    src/axis/arc.cpp
+    src/axis/axis_methods.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS Ceres::ceres)

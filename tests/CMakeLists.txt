@@ -8,7 +8,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
+  SOURCES core/test_status.cpp core/test_csv.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
@@ -18,6 +18,7 @@ arcid_add_test(test_kinematics
   LIBS arcid::kinematics)
 arcid_add_test(test_generators
   SOURCES generators/test_engine_and_arcs.cpp generators/test_noise.cpp generators/test_ankle_protocol.cpp
+          generators/test_ankle_session.cpp
   LIBS arcid::generators Threads::Threads)
 
 arcid_add_test(test_kinematics_robot
@@ -35,12 +36,19 @@ arcid_add_test(test_fitters_options
 arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp
   LIBS arcid::fitters arcid::kinematics)
+arcid_add_test(test_fitters_axis_methods
+  SOURCES fitters/test_axis_methods.cpp
+  LIBS arcid::fitters arcid::generators)
 
 add_subdirectory(apps)
 add_subdirectory(install)
+if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
+  add_subdirectory(python)
+endif()
 arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
           experiments/test_identification_study.cpp
+          experiments/test_axis_methods.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp
@@ -61,6 +69,11 @@ if(ARCID_WITH_MPI)
   set_tests_properties(experiments.mpi_two_ranks PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi: byte-identical" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+# The report's finding generator is internal to the library: the test reads its header.
+arcid_add_test(test_reports
+  SOURCES reports/test_findings.cpp
+  LIBS arcid::reports arcid::experiments)
+target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)

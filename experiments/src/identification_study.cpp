@@ -70,6 +70,21 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
 
 }  // namespace
 
+std::vector<AnkleCell> identification_cells(const gen::AnkleProtocolSpec& protocol) {
+  std::vector<AnkleCell> cells;
+  for (const double sigma : {gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
+    cells.push_back({{name,
+                      protocol.dp_count + protocol.ie_count,
+                      sigma,
+                      {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}},
+                     protocol,
+                     sigma});
+  }
+  return cells;
+}
+
 void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc, double sigma,
                          TrialRecord& r) {
   const Circle3& est = estimate.fit.circle;
@@ -89,22 +104,17 @@ void run_identification_study(const std::string& experiment, const std::string& 
   const auto start = std::chrono::steady_clock::now();
   const Pipelines pipelines(methods);
   const std::vector<Pipeline>& chain = pipelines.list;
-  const AnkleModel model;
   Study study;
   study.experiment = experiment;
   study.reproduces = reproduces;
   study.kcr_parameters = circle3_kcr_parameters();
   study.axis_metrics = true;
   study.extra_metrics = {"uaj_angle_deg", "uaj_distance", "a_error", "uaj_stj_angle_error_deg"};
-  const std::vector<double> sigmas{gen::kAnkleSigmaModelUnits, gen::kAnkleSigmaDigitizer};
-  for (const double sigma : sigmas) {
-    char name[64];
-    std::snprintf(name, sizeof name, "sigma%g_mm", sigma);
-    study.scenarios.push_back(
-        {name,
-         protocol.dp_count + protocol.ie_count,
-         sigma,
-         {{"dp_points", protocol.dp_count}, {"ie_points", protocol.ie_count}}});
+  const std::vector<AnkleCell> cells = identification_cells(protocol);
+  std::vector<double> sigmas;
+  for (const AnkleCell& c : cells) {
+    study.scenarios.push_back(c.scenario);
+    sigmas.push_back(c.sigma);
   }
   for (const auto& p : chain) study.methods.push_back(p.label);
   study.options = {
@@ -122,16 +132,13 @@ void run_identification_study(const std::string& experiment, const std::string& 
        "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-        const double sigma = sigmas[static_cast<std::size_t>(s)];
-        gen::Engine engine = gen::trial_engine(cfg.seed, scenario_id(study.scenarios[s].name),
-                                               static_cast<std::uint64_t>(trial));
-        const gen::AnkleTrial t =
-            gen::make_ankle_trial(model, protocol, gen::NoiseModel::gaussian(sigma), engine);
+        const AnkleCell& cell = cells[static_cast<std::size_t>(s)];
+        const gen::AnkleTrial t = draw_ankle_trial(cell, cfg.seed, trial);
         for (std::size_t m = 0; m < out.size(); ++m) {
           TwoAxisOptions options;
           options.plane = chain[m].plane;
           options.circle = chain[m].circle;
-          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, sigma, out[m]);
+          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, cell.sigma, out[m]);
         }
       });
   write_study(study, records, trials, cfg, dir,

@@ -3,6 +3,12 @@
 // data's spread.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "arcid/core/status.hpp"
+
 namespace arcid::detail {
 
 // A step shorter than this (relative to ‖p‖) changes the plane by ~1e-12 of the spread, a
@@ -20,6 +26,86 @@ inline constexpr double kCostRounding = 1e-13;
 
 inline bool acceptable_cost(double trial, double current) {
   return trial <= current * (1.0 + kCostRounding);
+}
+
+}  // namespace arcid::detail
+
+namespace arcid::detail {
+
+// The summary of a geometric circle fit (2D or 3D) whose iterate ran away towards, or ended no
+// better than, the best straight line: there is no finite circle to report.
+inline FitSummary runaway_to_line(int iterations) {
+  return fit_failure(FitStatus::degenerate_input,
+                     "no finite circle: the geometric fit runs away to, or fits worse than, a line",
+                     iterations);
+}
+
+// Levenberg–Marquardt damping for the geometric circle fits (lm, chernov-lesort), whose normal
+// matrix JᵀJ/n has O(1) entries in normalized coordinates: after a rejected step λ ×10, after an
+// accepted one λ ×0.04 of the accepted λ (Chernov's schedule).
+class LmDamping {
+ public:
+  // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: it starts at the floor instead.
+  explicit LmDamping(double initial_lambda)
+      : lambda_(initial_lambda > kMinLambda ? initial_lambda : kMinLambda) {}
+
+  // What one trial step at a given λ achieved.
+  enum class Trial {
+    accepted,      // F decreased: the step was taken
+    rejected,      // F did not decrease: try a larger λ
+    unresolvable,  // F cannot judge the step, nor the gradient accept it: no larger λ helps
+  };
+
+  // One iteration: `trial(λ)` for λ, 10λ, … up to kMaxLambda until one is accepted. Returns
+  // false when none is: no step decreases F in floating point, the iterate is a minimum to
+  // rounding. Stopping at the first unresolvable trial instead of climbing to kMaxLambda saves
+  // up to ~20 passes over the points at the end of every fit whose gradient test is out of
+  // reach, and changes nothing else: a larger λ only shortens the step further.
+  template <typename TrialStep>
+  bool iterate(TrialStep&& trial) {
+    for (; lambda_ <= kMaxLambda; lambda_ *= 10.0) {
+      const Trial t = trial(lambda_);
+      if (t == Trial::unresolvable) return false;
+      if (t == Trial::accepted) {
+        lambda_ = std::max(lambda_ * 0.04, kMinLambda);
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F.
+  static constexpr double kMaxLambda = 1e16;
+  // λ below ε² of JᵀJ/n's O(1) entries is no damping at all. The floor keeps a long run of
+  // accepted steps (×0.04 each) from underflowing λ to 0, where ×10 would never grow it.
+  static constexpr double kMinLambda = 1e-20;
+  double lambda_;
+};
+
+// The smallest change of F = Σ g_i² (n terms) that comparing two values of F can resolve: the
+// rounding of the two sums, whose partial sums differ and round apart like a random walk
+// (~ε·√n·F), plus the independent rounding of each residual g_i (a few ulps of the radius scale
+// `scale`; ~ε·scale·√F), with a margin of 2.
+inline double cost_difference_rounding(double cost, double n, double scale) {
+  return 2.0 * std::numeric_limits<double>::epsilon() *
+         (std::sqrt(n) * cost + scale * std::sqrt(cost));
+}
+
+// Acceptance of a trial step of the geometric LM fits. F decreased: accepted. Otherwise, when
+// the step's predicted decrease (from the model F + n(2∇·δ + δᵀ(JᵀJ/n)δ)) is below
+// cost_difference_rounding, F cannot judge the step: it is accepted when F did not rise beyond
+// that rounding and the gradient, which has no such cancellation, shrank; if not, no step can
+// decrease F at this rounding level (unresolvable). A resolvable rejected step means a larger λ.
+inline LmDamping::Trial judge_lm_trial(double trial_cost, double cost, double predicted_decrease,
+                                       double trial_gradient, double gradient, double n,
+                                       double scale) {
+  if (trial_cost < cost) return LmDamping::Trial::accepted;
+  const double rounding = cost_difference_rounding(cost, n, scale);
+  if (predicted_decrease > rounding) return LmDamping::Trial::rejected;
+  return trial_cost <= cost + rounding && trial_gradient < gradient
+             ? LmDamping::Trial::accepted
+             : LmDamping::Trial::unresolvable;
 }
 
 }  // namespace arcid::detail

@@ -72,11 +72,16 @@ void render_robot_design(const SectionContext& ctx) {
                       "'' using 1:5 with lines title 'dL_2/dt'\nunset multiplot\n",
                       860, 640)) {
       ctx.doc.figure("robot_trajectory",
-                     "Leg lengths and speeds over the default sine-sweep exercise.");
+                     "Leg lengths (top, m) and speeds (bottom, m/s) over the default sine-sweep "
+                     "exercise. Look at the peak speeds against the actuator speed above.");
     }
   }
   ctx.doc.heading(3, "Finding");
   ctx.doc.bullets(findings);
+  ctx.summary = {
+      "The 2-DOF ankle robot's design check: actuator force and speed, leg lengths and "
+      "singularities over the workspace.",
+      findings.front(), findings.back()};
 }
 
 }  // namespace arcid::reports

@@ -23,8 +23,10 @@ struct Circle2Fit {
   FitSummary summary;
 };
 
-// A 2D circle fitter with its options bound (the registry's Circle2Method::fit): a function, or
-// any callable with state (a closure, a binding's callable). Empty: none.
+// A 2D circle fitter with its options bound (the registry's Circle2Method::fit). A callable,
+// not a plain function pointer, so a method may carry state: options chosen at run time, or a
+// fitter written in another language (the Python module's methods). The experiments call it from
+// several threads at once, so it must be safe to call concurrently.
 using Circle2FitFn = std::function<Circle2Fit(Points2 points)>;
 
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
