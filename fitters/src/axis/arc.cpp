@@ -16,7 +16,7 @@ AxisFit fit_axis_arc(const AxisInput& input, const PlaneMethod& plane,
         data, fit_failure(FitStatus::too_few_points, "the arc's marker is not in the input"));
   }
   const Eigen::Matrix3Xd points = data.observations(input.marker);
-  const Circle3Fit fit = circle.fit(points, plane);
+  const Circle3Fit fit = circle.fit(points, plane.fit);
   if (!fit.summary.output_written) return detail::failed_axis(data, fit.summary);
   const double scale = data.normalization.scale;
   return detail::finish_axis(

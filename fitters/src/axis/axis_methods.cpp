@@ -14,18 +14,14 @@
 namespace arcid {
 namespace {
 
-// Adapts fit_axis_<name>(input[, options = {}]) to the registry's function pointer.
+// Adapts fit_axis_<name>(input[, options = {}]) to the registry's AxisFitFn.
 template <auto Fit>
-AxisFit with_defaults(const AxisInput& input, const AxisMethod&) {
+AxisFit with_defaults(const AxisInput& input) {
   if constexpr (requires { Fit(input, {}); }) {
     return Fit(input, {});
   } else {
     return Fit(input);
   }
-}
-
-AxisFit arc_method(const AxisInput& input, const AxisMethod& method) {
-  return fit_axis_arc(input, *method.plane, *method.circle);
 }
 
 }  // namespace
@@ -64,7 +60,8 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
     for (const auto& c : circle3) {
       methods.push_back({"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
                          "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
-                         &arc_method, &p, &c});
+                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); }, &p,
+                         &c});
     }
   }
   return methods;

@@ -31,6 +31,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -75,8 +76,9 @@ struct AxisFit {
   [[nodiscard]] double diagnostic(std::string_view name) const;
 };
 
-struct AxisMethod;
-using AxisFitFn = AxisFit (*)(const AxisInput& input, const AxisMethod& method);
+// A joint-axis method with its options bound (the registry's AxisMethod::fit), like the other
+// families' descriptors: safe to call concurrently.
+using AxisFitFn = std::function<AxisFit(const AxisInput& input)>;
 
 struct AxisMethod {
   std::string name;  // "gl", "bcls", ..., "arc:<plane>+<circle3>"
@@ -85,11 +87,9 @@ struct AxisMethod {
   bool pose_based;        // needs distal poses (drops frames with a missing distal marker)
   int axes;               // 1, or 2 (two-axis)
   std::string reference;  // paper and equation
-  AxisFitFn fit_fn;
+  AxisFitFn fit;
   const PlaneMethod* plane = nullptr;     // arc:... only
   const Circle3Method* circle = nullptr;  // arc:... only
-
-  [[nodiscard]] AxisFit fit(const AxisInput& input) const { return fit_fn(input, *this); }
 };
 
 // gl, bcls, geometric-axis, sara, att, mfha, two-axis, then arc:<p>+<c> for every plane method p
