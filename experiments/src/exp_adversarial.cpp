@@ -49,7 +49,7 @@ std::vector<AdversarialRow> run_adversarial(const MethodSet& methods,
       row("circle3", m.name, c.name, c.points.cols(), e, fit.summary, judge(c, e, fit), t);
     }
   }
-  const std::vector<AxisMethod> axis = make_axis_methods(plane_methods(), circle3);
+  const std::vector<AxisMethod> axis = make_axis_methods(methods.plane, circle3);
   for (const AdversarialAxisCase& c : axis_corpus(options)) {
     const AxisInput input{.distal = &c.distal,
                           .proximal = c.proximal ? &*c.proximal : nullptr,
