@@ -496,7 +496,7 @@ std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options) {
 std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options) {
   std::vector<AdversarialAxisCase> cases;
   gen::HingeScene scene = gen::ankle_scene();
-  const auto hinge = gen::arc_angles(-20 * deg, 40 * deg, 20);
+  const auto hinge = gen::arc_angles(-20 * kRadiansPerDegree, 40 * kRadiansPerDegree, 20);
   const Eigen::Vector3d reference(150.0, -40.0, 260.0);
   // Exact data: rounding ~1e-13 of coordinates ~300 mm, amplified ≲ 10² by a 60° arc and the
   // pose fits: 1e-9 rad and 1e-9 of 300 mm leave a margin of ~1000.
@@ -580,8 +580,8 @@ std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options) {
     std::vector<Eigen::Vector2d> angles;
     for (int k = 0; k < 40; ++k) {
       const double t = 4 * pi * k / 40;
-      angles.emplace_back(25 * deg * std::sin(t),
-                          15 * deg * (std::sin(1.5 * t + 0.4) - std::sin(0.4)));
+      angles.emplace_back(25 * kRadiansPerDegree * std::sin(t),
+                          15 * kRadiansPerDegree * (std::sin(1.5 * t + 0.4) - std::sin(0.4)));
     }
     const auto any = status(Expected::finite, "a single axis does not describe a 2R motion");
     add("axis_two_axis_exact", "2R chain, 40 frames of combined motion (both joints move)",

@@ -84,7 +84,7 @@ py::dict fit_circle3(py::handle points, const std::string& circle, const std::st
   const Circle3Method& c = circle3_method(circle);
   const PlaneMethod& p = plane_method(plane);
   return fit_without_gil<3>(
-      points, [&](Points3 q) { return c.fit(q, p); }, &circle3_dict);
+      points, [&](Points3 q) { return c.fit(q, p.fit); }, &circle3_dict);
 }
 
 py::dict identify(py::handle dp, py::handle ie, const std::string& plane, const std::string& circle,

@@ -145,10 +145,10 @@ Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dic
   return fit;
 }
 
-PlaneFitCall plane_fit_with_options(const PlaneMethod& method, const py::dict& options) {
+PlaneFitFn plane_fit_with_options(const PlaneMethod& method, const py::dict& options) {
   if (options.empty()) return method.fit;
   OptionReader r(method.name, options);
-  PlaneFitCall fit;
+  PlaneFitFn fit;
   if (method.name == "lm") {
     PlaneLmOptions o;
     r.read("max_iterations", o.max_iterations);

@@ -15,7 +15,6 @@ namespace py = pybind11;
 Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dict& options);
 
 // A plane fit with these options.
-using PlaneFitCall = std::function<PlaneFit(Points3)>;
-PlaneFitCall plane_fit_with_options(const PlaneMethod& method, const py::dict& options);
+PlaneFitFn plane_fit_with_options(const PlaneMethod& method, const py::dict& options);
 
 }  // namespace arcid::py_binding
