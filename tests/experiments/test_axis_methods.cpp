@@ -129,7 +129,9 @@ TEST(AxisMethodsExperiment, UncompensatedShankMotionBiasesEveryMethod) {
     SCOPED_TRACE(m.label);
     TrialRecord r;
     identify_axes(m, t, false, r);
-    if (!r.failed) EXPECT_GT(r.axis_angle_deg + r.extra[0], 0.1);
+    if (!r.failed) {
+      EXPECT_GT(r.axis_angle_deg + r.extra[0], 0.1);
+    }
   }
 }
 
