@@ -6,9 +6,9 @@
 
 #include "arcid/core/csv.hpp"
 #include "arcid/core/residuals.hpp"
-#include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/interchange/json_codec.hpp"
 #include "commands.hpp"
 #include "method_args.hpp"
@@ -44,7 +44,7 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
       return;
     }
     const Eigen::Matrix3Xd points = read_points3(args.input, csv_options(args.points));
-    const Circle3Fit fit = circle->fit(points, *plane);
+    const Circle3Fit fit = circle->fit(points, plane->fit);
     const bool written = fit.summary.output_written;
     const double rms_residual = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
     const Axis3 axis = written ? axis_from_circle(fit.circle, points) : Axis3{};

@@ -1,15 +1,15 @@
 // `arcid identify`: the two ankle axes (UAJ, STJ) and their D-H chain from two arcs.
 #include <iostream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "arcid/core/csv.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/core/units.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/interchange/json_codec.hpp"
 #include "commands.hpp"
 #include "method_args.hpp"
@@ -18,8 +18,6 @@
 
 namespace arcid::cli {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string vector_text(const Eigen::Vector3d& x) {
   std::ostringstream os;
@@ -34,19 +32,19 @@ void print_identification(const TwoAxisIdentification& id, std::string_view plan
   std::cout << "status    " << to_string(id.summary.status) << " (" << id.summary.message
             << ")\nmethods   plane " << plane << ", circle " << circle << "\nunit      " << unit
             << "\nUAJ       point " << vector_text(id.uaj.axis.point) << " direction "
-            << vector_text(id.uaj.axis.direction) << " (±" << id.uaj.direction_sd * kDeg
+            << vector_text(id.uaj.axis.direction) << " (±" << id.uaj.direction_sd * kDegreesPerRadian
             << "°)\nSTJ       point " << vector_text(id.stj.axis.point) << " direction "
-            << vector_text(id.stj.axis.direction) << " (±" << id.stj.direction_sd * kDeg
-            << "°)\nangle     " << id.angle * kDeg << "° ± " << id.angle_sd * kDeg
+            << vector_text(id.stj.axis.direction) << " (±" << id.stj.direction_sd * kDegreesPerRadian
+            << "°)\nangle     " << id.angle * kDegreesPerRadian << "° ± " << id.angle_sd * kDegreesPerRadian
             << "°\ndistance  " << id.distance << " ± " << id.distance_sd << " ("
             << to_string(id.common_normal.kind) << ")\n";
   const char* names[] = {"UAJ->STJ", "STJ->mark"};
   for (std::size_t r = 0; r < 2; ++r) {
     const DhParameters& p = id.dh[r];
     const DhParameters& s = id.dh_sd[r];
-    std::cout << "D-H " << names[r] << "  theta " << p.theta * kDeg << "° ± " << s.theta * kDeg
+    std::cout << "D-H " << names[r] << "  theta " << p.theta * kDegreesPerRadian << "° ± " << s.theta * kDegreesPerRadian
               << "°, d " << p.d << " ± " << s.d << ", a " << p.a << " ± " << s.a << ", alpha "
-              << p.alpha * kDeg << "° ± " << s.alpha * kDeg << "°\n";
+              << p.alpha * kDegreesPerRadian << "° ± " << s.alpha * kDegreesPerRadian << "°\n";
   }
   std::cout << "O4        UAJ " << id.uaj.observability.o4 << ", STJ " << id.stj.observability.o4
             << '\n';

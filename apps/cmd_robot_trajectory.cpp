@@ -7,7 +7,7 @@
 #include "arcid/core/file_io.hpp"
 #include "arcid/experiments/robot_trajectory_csv.hpp"
 #include "arcid/interchange/json_codec.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 #include "option_checks.hpp"
 #include "robot_common.hpp"
 

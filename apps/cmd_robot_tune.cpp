@@ -1,13 +1,13 @@
 // `arcid robot tune`: the D1, D2 settings that align the robot's axes with a patient's.
 #include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <stdexcept>
 
+#include "arcid/core/units.hpp"
 #include "arcid/interchange/json_codec.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
-#include "arcid/kinematics/patient_axes_input.hpp"
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
+#include "arcid/kinematics/robot/patient_axes_input.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 #include "option_checks.hpp"
 #include "read_json.hpp"
 #include "robot_common.hpp"
@@ -15,7 +15,6 @@
 namespace arcid::cli {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 struct TuneArgs {
   DesignArgs design;
@@ -58,16 +57,16 @@ PatientAxes patient_from(const TuneArgs& a) {
 void print_tuning(const RobotTuning& t, const RobotGeometry& g, const DesignCheckOptions& o) {
   std::cout << std::setprecision(4) << "status      " << to_string(t.status) << " (" << t.message
             << ")\n";
-  if (!t.output_written()) return;
+  if (!t.output_written) return;
   std::cout << "D1          " << t.d1 << " m (exact " << t.d1_exact << ", range [" << g.d1_range.lo
             << ", " << g.d1_range.hi << "])\n"
             << "D2          " << t.d2 << " m (exact " << t.d2_exact << ", range [" << g.d2_range.lo
             << ", " << g.d2_range.hi << "])\n"
-            << "foot        turned " << t.foot_rotation * kDegPerRad
+            << "foot        turned " << t.foot_rotation * kDegreesPerRadian
             << " deg about the vertical, slid " << t.foot_offset.x() << " m along x_p\n"
-            << "UAJ         " << t.uaj.angle * kDegPerRad << " deg, distance " << t.uaj.distance
+            << "UAJ         " << t.uaj.angle * kDegreesPerRadian << " deg, distance " << t.uaj.distance
             << " m (max " << t.uaj.max_distance << " m)\n"
-            << "STJ         " << t.stj.angle * kDegPerRad << " deg, distance " << t.stj.distance
+            << "STJ         " << t.stj.angle * kDegreesPerRadian << " deg, distance " << t.stj.distance
             << " m (max " << t.stj.max_distance << " m)\n\n"
             << "design check at this setting:\n";
   print_design(std::cout, t.design, with_settings(g, t.d1, t.d2), o);

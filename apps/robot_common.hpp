@@ -5,8 +5,8 @@
 #include <iosfwd>
 #include <string>
 
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 
 namespace arcid::cli {
 

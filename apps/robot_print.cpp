@@ -3,7 +3,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "arcid/kinematics/design_findings.hpp"
+#include "arcid/kinematics/robot/design_findings.hpp"
 #include "robot_common.hpp"
 
 namespace arcid::cli {

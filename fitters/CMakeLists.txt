@@ -25,7 +25,7 @@ arcid_add_module(fitters
     src/circle3/projected.cpp
     src/circle3/geometric3d.cpp
     src/observability.cpp
-    src/axis.cpp
+    src/two_axis_identification.cpp
     src/rigid_fit.cpp
     src/axis/axis_data.cpp
     src/axis/sphere_system.cpp

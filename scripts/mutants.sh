@@ -19,26 +19,26 @@ root="$PWD"
 # The original text must occur exactly once in the file. Descriptions are the ids.
 catalogue() {
   cat <<'CATALOGUE'
-design-sign-change-or	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	setting.sign_change = (positive && negative)	setting.sign_change = (positive || negative)
-design-seed-force-sqrt2	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	r.ankle_torque / c.a_omega_max / std::numbers::sqrt2	r.ankle_torque / c.a_omega_max * std::numbers::sqrt2
-design-leg-min-from-max	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	if (s.leg_lengths.minCoeff() < c.leg_length.lo) {	if (s.leg_lengths.maxCoeff() < c.leg_length.lo) {
-design-constrained-speed-seed	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	c.speed_ratio_max = std::max(c.speed_ratio_max, cb.speed_ratio_max);	c.speed_ratio_max = std::max(c.speed_ratio_max, seed.a_omega_max);
-design-force-ignores-singular	kinematics/src/robot_design.cpp	test_kinematics_robot	^RobotDesign\.	c.singular_inside_workspace ? kInf : c.grid_max_actuator_force	c.grid_max_actuator_force
-trajectory-omega-uaj-only	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	(state.passive_twists.bottomRows<3>() * qdot).norm()	(state.passive_twists.bottomRows<3>().col(0) * qdot(0)).norm()
-trajectory-too-fast-2x-bound	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	if (out.peak_angular_velocity > r.angular_velocity) {	if (out.peak_angular_velocity > 2.0 * r.angular_velocity) {
-trajectory-leg-speed-signed	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	std::max(out.peak_leg_speed, s.leg_velocities.cwiseAbs().maxCoeff())	std::max(out.peak_leg_speed, s.leg_velocities.maxCoeff())
-trajectory-rate-no-2pi	kinematics/src/robot_trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	const double w = 2 * std::numbers::pi * s.frequency_hz;	const double w = std::numbers::pi * s.frequency_hz;
-jacobian-force-row-norm	kinematics/src/robot_jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian|Trajectory)\.	b.force_per_torque_max = std::max(inv.col(0).norm(), inv.col(1).norm());	b.force_per_torque_max = std::max(inv.row(0).norm(), inv.row(1).norm());
-jacobian-speed-min-max-swap	kinematics/src/robot_jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian)\.	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(1)));	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(0)));
-table3-stj-deviation-offset	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadPerDeg	std::atan2(v.z(), v.y()) + offsets[2] * kRadPerDeg
-table3-degrees-as-radians	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadPerDeg	std::atan2(v.z(), v.y()) + offsets[3]
-table3-uaj-rotation-sd	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	return AnkleUncertainty{4.0 * k, 7.0 * k, 9.0 * k, 11.0 * k};	return AnkleUncertainty{4.0 * k, 6.0 * k, 9.0 * k, 11.0 * k};
-table-axes-x-sign	kinematics/src/ankle_workspace.cpp	test_kinematics	^AnkleWorkspace\.	return {-d.y(), d.z(), -d.x()};	return {d.y(), d.z(), -d.x()};
+design-sign-change-or	kinematics/src/robot/design.cpp	test_kinematics_robot	^RobotDesign\.	setting.sign_change = (positive && negative)	setting.sign_change = (positive || negative)
+design-seed-force-sqrt2	kinematics/src/robot/design.cpp	test_kinematics_robot	^RobotDesign\.	r.ankle_torque / c.a_omega_max / std::numbers::sqrt2	r.ankle_torque / c.a_omega_max * std::numbers::sqrt2
+design-leg-min-from-max	kinematics/src/robot/design.cpp	test_kinematics_robot	^RobotDesign\.	if (s.leg_lengths.minCoeff() < c.leg_length.lo) {	if (s.leg_lengths.maxCoeff() < c.leg_length.lo) {
+design-constrained-speed-seed	kinematics/src/robot/design.cpp	test_kinematics_robot	^RobotDesign\.	c.speed_ratio_max = std::max(c.speed_ratio_max, cb.speed_ratio_max);	c.speed_ratio_max = std::max(c.speed_ratio_max, seed.a_omega_max);
+design-force-ignores-singular	kinematics/src/robot/design.cpp	test_kinematics_robot	^RobotDesign\.	c.singular_inside_workspace ? kInf : c.grid_max_actuator_force	c.grid_max_actuator_force
+trajectory-omega-uaj-only	kinematics/src/robot/trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	(state.passive_twists.bottomRows<3>() * qdot).norm()	(state.passive_twists.bottomRows<3>().col(0) * qdot(0)).norm()
+trajectory-too-fast-2x-bound	kinematics/src/robot/trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	if (out.peak_angular_velocity > r.angular_velocity) {	if (out.peak_angular_velocity > 2.0 * r.angular_velocity) {
+trajectory-leg-speed-signed	kinematics/src/robot/trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	std::max(out.peak_leg_speed, s.leg_velocities.cwiseAbs().maxCoeff())	std::max(out.peak_leg_speed, s.leg_velocities.maxCoeff())
+trajectory-rate-no-2pi	kinematics/src/robot/trajectory.cpp	test_kinematics_robot	^RobotTrajectory\.	const double w = 2 * std::numbers::pi * s.frequency_hz;	const double w = std::numbers::pi * s.frequency_hz;
+jacobian-force-row-norm	kinematics/src/robot/jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian|Trajectory)\.	b.force_per_torque_max = std::max(inv.col(0).norm(), inv.col(1).norm());	b.force_per_torque_max = std::max(inv.row(0).norm(), inv.row(1).norm());
+jacobian-speed-min-max-swap	kinematics/src/robot/jacobian.cpp	test_kinematics_robot	^Robot(Design|Jacobian)\.	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(1)));	b.speed_ratio_max = std::sqrt(std::max(0.0, gen.eigenvalues()(0)));
+table3-stj-deviation-offset	kinematics/src/ankle/workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadiansPerDegree	std::atan2(v.z(), v.y()) + offsets[2] * kRadiansPerDegree
+table3-degrees-as-radians	kinematics/src/ankle/workspace.cpp	test_kinematics	^AnkleWorkspace\.	std::atan2(v.z(), v.y()) + offsets[3] * kRadiansPerDegree	std::atan2(v.z(), v.y()) + offsets[3]
+table3-uaj-rotation-sd	kinematics/src/ankle/workspace.cpp	test_kinematics	^AnkleWorkspace\.	return AnkleUncertainty{4.0 * k, 7.0 * k, 9.0 * k, 11.0 * k};	return AnkleUncertainty{4.0 * k, 6.0 * k, 9.0 * k, 11.0 * k};
+table-axes-x-sign	kinematics/src/ankle/workspace.cpp	test_kinematics	^AnkleWorkspace\.	return {-d.y(), d.z(), -d.x()};	return {d.y(), d.z(), -d.x()};
 rpy-yaw-swapped	kinematics/src/rotation.cpp	test_kinematics	^(RollPitchYaw|AnkleModel)\.	rpy.yaw = std::atan2(R(1, 0), R(0, 0));	rpy.yaw = std::atan2(R(0, 1), R(0, 0));
-axis-direction-sd-entry	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	std::sqrt(est.covariance(3, 3) + est.covariance(4, 4))	std::sqrt(est.covariance(2, 2) + est.covariance(3, 3))
-axis-point-sd-no-root	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	est.point_sd = std::sqrt(est.covariance.topLeftCorner<3, 3>().trace());	est.point_sd = est.covariance.topLeftCorner<3, 3>().trace();
-axis-sigma-dof	fitters/src/axis.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	const Eigen::Index dof = 2 * points.cols() - 6;	const Eigen::Index dof = points.cols() - 6;
-axis-sign-rule-inverted	fitters/src/axis.cpp	test_fitters_axis	^(AxisFromCircle|IdentifyTwoAxes)\.	if (turn < 0.0) axis.direction = -axis.direction;	if (turn > 0.0) axis.direction = -axis.direction;
+axis-direction-sd-entry	fitters/src/two_axis_identification.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	std::sqrt(est.covariance(3, 3) + est.covariance(4, 4))	std::sqrt(est.covariance(2, 2) + est.covariance(3, 3))
+axis-point-sd-no-root	fitters/src/two_axis_identification.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	est.point_sd = std::sqrt(est.covariance.topLeftCorner<3, 3>().trace());	est.point_sd = est.covariance.topLeftCorner<3, 3>().trace();
+axis-sigma-dof	fitters/src/two_axis_identification.cpp	test_fitters_axis	^(IdentifyTwoAxes|EstimateAxis)\.	const Eigen::Index dof = 2 * points.cols() - 6;	const Eigen::Index dof = points.cols() - 6;
+axis-sign-rule-inverted	fitters/src/two_axis_identification.cpp	test_fitters_axis	^(AxisFromCircle|IdentifyTwoAxes)\.	if (turn < 0.0) axis.direction = -axis.direction;	if (turn > 0.0) axis.direction = -axis.direction;
 hyper-constraint-4mz	fitters/src/circle2/hyper.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Statistics|Circle2Identities|Circle2SvdReference)\.	N << 8.0 * Mz, 0, 0, 2,	N << 4.0 * Mz, 0, 0, 2,
 pratt-constraint-sign	fitters/src/circle2/pratt.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Statistics|Circle2Identities|Circle2SvdReference)\.	-2, 0, 0, 0;	2, 0, 0, 0;
 moments-centre-sign	fitters/src/circle2/algebraic_moments.cpp	test_fitters_circle2	^(Registry/Circle2Methods|Circle2Identities|Circle2SvdReference)\.	const double Nu = b * (f - eta) - e * c,	const double Nu = b * (f - eta) + e * c,

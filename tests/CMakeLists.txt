@@ -30,6 +30,9 @@ arcid_add_test(test_fitters_fit3d
   SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
     fitters/test_observability.cpp
   LIBS arcid::fitters)
+arcid_add_test(test_fitters_options
+  SOURCES fitters/test_options_validation.cpp
+  LIBS arcid::fitters)
 arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp
   LIBS arcid::fitters arcid::kinematics)
@@ -50,6 +53,7 @@ arcid_add_test(test_experiments
   SOURCES experiments/test_stats.cpp experiments/test_kcr.cpp experiments/test_runner.cpp
           experiments/test_summary_columns.cpp experiments/test_study_kcr.cpp
           experiments/test_progress.cpp
+          experiments/test_identification_study.cpp
           experiments/test_axis_methods.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial

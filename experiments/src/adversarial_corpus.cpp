@@ -1,4 +1,5 @@
 #include "arcid/experiments/adversarial_corpus.hpp"
+#include "arcid/core/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -16,7 +17,6 @@ namespace arcid::exp {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double deg = pi / 180.0;
 
 // Correctness on exact data, relative to R: the points carry rounding of their own magnitude
 // (ε ≈ 2e-16) and a 90° arc amplifies it by at most ~10²; 1e-9 leaves three orders of margin.
@@ -330,13 +330,13 @@ std::vector<AdversarialCase2> circle2_corpus(const CorpusOptions& options) {
     // Exact points: the centre's sensitivity to the coordinates' rounding grows like 1/θ² (≈ 3e3
     // at 1°) for the geometric fit, yet the errors stay ~1e-12 R: kExactRelative has 100× margin.
     cases.push_back(make(span_deg < 2 ? "arc_1deg" : "arc_5deg", "exact points, 20 on the arc",
-                         arc(truth, 0.7, span_deg * deg, 20), truth, 10,
+                         arc(truth, 0.7, span_deg * kRadiansPerDegree, 20), truth, 10,
                          exact(10, "exact points determine the circle on any arc")));
   }
   {
     const Circle2 truth{{1.0, 2.0}, 10.0};
     const double sigma = 1e-3;
-    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * deg, 2000);
+    const Eigen::Matrix2Xd t = arc(truth, 0.7, 5.0 * kRadiansPerDegree, 2000);
     cases.push_back(make("arc_5deg_noisy", "2000 points on a 5° arc of R = 10, σ = 1e-3",
                          add_noise(t, sigma, 5), truth, 10,
                          from_kcr(truth, t, sigma, "within 8σ of the KCR bound")));
@@ -496,7 +496,7 @@ std::vector<AdversarialCase3> circle3_corpus(const CorpusOptions& options) {
 std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options) {
   std::vector<AdversarialAxisCase> cases;
   gen::HingeScene scene = gen::ankle_scene();
-  const auto hinge = gen::arc_angles(-20 * deg, 40 * deg, 20);
+  const auto hinge = gen::arc_angles(-20 * kRadiansPerDegree, 40 * kRadiansPerDegree, 20);
   const Eigen::Vector3d reference(150.0, -40.0, 260.0);
   // Exact data: rounding ~1e-13 of coordinates ~300 mm, amplified ≲ 10² by a 60° arc and the
   // pose fits: 1e-9 rad and 1e-9 of 300 mm leave a margin of ~1000.
@@ -580,8 +580,8 @@ std::vector<AdversarialAxisCase> axis_corpus(const CorpusOptions& options) {
     std::vector<Eigen::Vector2d> angles;
     for (int k = 0; k < 40; ++k) {
       const double t = 4 * pi * k / 40;
-      angles.emplace_back(25 * deg * std::sin(t),
-                          15 * deg * (std::sin(1.5 * t + 0.4) - std::sin(0.4)));
+      angles.emplace_back(25 * kRadiansPerDegree * std::sin(t),
+                          15 * kRadiansPerDegree * (std::sin(1.5 * t + 0.4) - std::sin(0.4)));
     }
     const auto any = status(Expected::finite, "a single axis does not describe a 2R motion");
     add("axis_two_axis_exact", "2R chain, 40 frames of combined motion (both joints move)",
@@ -603,6 +603,10 @@ std::vector<ExpectationOverride> expectation_overrides() {
       {"w_example", "lm", runaway},
       {"w_example", "trust-region", runaway},
       {"w_example", "landau", runaway},
+      // The variants descend the same objective from the same side (or Kasa's, above it too).
+      {"w_example", "lm:kasa-start", runaway},
+      {"w_example", "trust-region:dogleg", runaway},
+      {"w_example", "landau:accelerated", runaway},
       {"arc_5deg_noisy", "kasa",
        finite("Kåsa's fit is biased towards small circles on short noisy arcs (−10 % here)")},
       {"arc_5deg_noisy", "thomas",
@@ -639,9 +643,7 @@ Expectation expectation_for(const AdversarialCase3& c, const Circle3Method& meth
   if (const auto* o = find_override(c.name, method.name)) {  // a 3D method's own exception
     return o->expectation;
   }
-  const bool geometric =
-      method.circle2 != nullptr ? method.circle2->geometric_minimum : method.name == "geometric3d";
-  if (!geometric && c.non_geometric) return *c.non_geometric;
+  if (!method.geometric_minimum && c.non_geometric) return *c.non_geometric;
   return c.circle;
 }
 

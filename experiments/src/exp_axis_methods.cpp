@@ -22,6 +22,7 @@
 #include <numbers>
 
 #include "arcid/core/lines.hpp"
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/axis_methods.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/stats.hpp"
@@ -29,8 +30,6 @@
 
 namespace arcid::exp {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct CellSettings {
   double rom_deg = 40.0;
@@ -185,7 +184,7 @@ Eigen::Vector3d nearest_on(const Axis3& axis, const Eigen::Vector3d& p) {
 enum Extra { uaj_angle, uaj_distance, a_error, alpha_error, a_signed, alpha_signed, n_extra };
 
 double line_angle_deg(const CommonNormal& n) {
-  return std::min(n.angle, std::numbers::pi - n.angle) * kRadToDeg;
+  return std::min(n.angle, std::numbers::pi - n.angle) * kDegreesPerRadian;
 }
 
 void measure(const Axis3& uaj, const Axis3& stj, bool ok, const AxisTruth& truth, TrialRecord& r) {
@@ -193,9 +192,9 @@ void measure(const Axis3& uaj, const Axis3& stj, bool ok, const AxisTruth& truth
              !stj.direction.allFinite() || !stj.point.allFinite();
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
-  r.axis_angle_deg = angle_between_lines(stj.direction, truth.stj.direction) * kRadToDeg;
+  r.axis_angle_deg = angle_between_lines(stj.direction, truth.stj.direction) * kDegreesPerRadian;
   r.axis_distance = distance_to_line(truth.stj_point, stj);
-  r.extra[uaj_angle] = angle_between_lines(uaj.direction, truth.uaj.direction) * kRadToDeg;
+  r.extra[uaj_angle] = angle_between_lines(uaj.direction, truth.uaj.direction) * kDegreesPerRadian;
   r.extra[uaj_distance] = distance_to_line(truth.uaj_point, uaj);
   const CommonNormal est = common_normal(uaj, stj);
   r.extra[a_signed] = est.distance - truth.a;

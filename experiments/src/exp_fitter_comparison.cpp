@@ -6,15 +6,14 @@
 // N ∈ {20, 50, 100}, points evenly spaced including both ends (arc from 60° to 120°), and say so
 // in the manifest. The seed concluded that the Riemann fit was the most accurate and fast; the
 // report checks this against the median errors, the KCR-normalised q and the timings.
-#include <numbers>
 
 #include "circle2_study.hpp"
 #include "experiments_list.hpp"
 
+#include "arcid/core/units.hpp"
+
 namespace arcid::exp {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void run(const RunConfig& cfg, const MethodSet& methods, const std::filesystem::path& dir) {
   const std::vector<Circle2Cell> cells = fitter_comparison_cells();
@@ -38,8 +37,8 @@ std::vector<Circle2Cell> fitter_comparison_cells() {
     Circle2Cell c;
     c.scenario = {"arc60_n" + std::to_string(n), n, 0.06, {{"arc_deg", 60.0}, {"radius", 1.0}}};
     c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
-    c.arc.start = 60.0 * kDeg;
-    c.arc.span = 60.0 * kDeg;
+    c.arc.start = 60.0 * kRadiansPerDegree;
+    c.arc.span = 60.0 * kRadiansPerDegree;
     c.arc.n = n;
     c.arc.spacing = gen::Spacing::uniform;
     c.noise = gen::NoiseModel::gaussian(0.06);

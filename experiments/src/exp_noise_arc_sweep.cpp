@@ -3,15 +3,14 @@
 // show the regime where each method breaks down. R = 1; N points evenly spaced (a full circle
 // uses span 360°·(N−1)/N so the last point does not repeat the first).
 #include <cmath>
-#include <numbers>
 
 #include "circle2_study.hpp"
 #include "experiments_list.hpp"
 
+#include "arcid/core/units.hpp"
+
 namespace arcid::exp {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const std::vector<double> kSigmas{1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
 const std::vector<double> kSpans{10, 30, 60, 120, 240, 360};
@@ -47,8 +46,8 @@ std::vector<Circle2Cell> noise_arc_sweep_cells(bool quick) {
         std::snprintf(name, sizeof name, "n%d_arc%g_sigma%g", n, span, sigma);
         c.scenario = {name, n, sigma, {{"arc_deg", span}, {"sigma_over_r", sigma}}};
         c.arc.circle = Circle2{{0.0, 0.0}, 1.0};
-        c.arc.start = -0.5 * span_used * kDeg;
-        c.arc.span = span_used * kDeg;
+        c.arc.start = -0.5 * span_used * kRadiansPerDegree;
+        c.arc.span = span_used * kRadiansPerDegree;
         c.arc.n = n;
         c.arc.spacing = gen::Spacing::uniform;
         c.noise = gen::NoiseModel::gaussian(sigma);

@@ -7,9 +7,9 @@
 
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/robot_trajectory_csv.hpp"
-#include "arcid/kinematics/design_findings.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/design_findings.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {

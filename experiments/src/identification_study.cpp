@@ -4,14 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/kcr.hpp"
-#include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 namespace arcid::exp {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // One identification pipeline: a plane method and a circle method (docs/conventions.md §5.1).
 struct Pipeline {
@@ -20,27 +19,34 @@ struct Pipeline {
   const Circle3Method* circle;
 };
 
-// The seed's linear method (SVD plane + projected 2D fit, with every 2D fitter), its nonlinear
-// method (LM or TSVD-GN plane + constrained sphere), and the orthogonal-distance reference.
-// `circle3` (made from the run's 2D methods) must outlive the pipelines.
-std::vector<Pipeline> pipelines(const std::vector<Circle3Method>& circle3) {
-  std::vector<Pipeline> out;
-  const PlaneMethod* svd = find_plane_method("svd");
-  for (const auto& c : circle3) {
-    if (c.circle2 != nullptr) out.push_back({"svd+" + c.name, svd, &c});
-  }
-  for (const char* plane : {"lm", "tsvd-gn"}) {
-    for (const auto& c : circle3) {
-      if (c.name == "constrained") {
-        out.push_back({std::string(plane) + "+constrained", find_plane_method(plane), &c});
+// The pipelines of one study. It owns its 3D circle methods, which point into the study's
+// MethodSet::circle2; `list` points into `circle3`, so the object is not copied or moved.
+struct Pipelines {
+  std::vector<Circle3Method> circle3;
+  std::vector<Pipeline> list;
+
+  // From the methods' metadata: the seed's linear method (closed-form plane + every projected 2D
+  // fit), its nonlinear method (every iterative plane + each 3D circle fit that is neither
+  // projected nor a geometric minimum: the constrained sphere), and the orthogonal-distance
+  // reference (closed-form plane + each geometric-minimum 3D fit).
+  explicit Pipelines(const MethodSet& methods) : circle3(methods.circle3()) {
+    const auto add = [&](bool closed_form_plane, auto&& takes) {
+      for (const PlaneMethod& p : methods.plane) {
+        if ((p.family == MethodFamily::algebraic) != closed_form_plane) continue;
+        for (const Circle3Method& c : circle3) {
+          if (takes(c)) list.push_back({std::string(p.name) + "+" + c.name, &p, &c});
+        }
       }
-    }
+    };
+    const auto projected = [](const Circle3Method& c) { return c.circle2 != nullptr; };
+    const auto spatial = [](const Circle3Method& c) { return c.circle2 == nullptr; };
+    add(true, projected);
+    add(false, [&](const Circle3Method& c) { return spatial(c) && !c.geometric_minimum; });
+    add(true, [&](const Circle3Method& c) { return spatial(c) && c.geometric_minimum; });
   }
-  for (const auto& c : circle3) {
-    if (c.name == "geometric3d") out.push_back({"svd+geometric3d", svd, &c});
-  }
-  return out;
-}
+  Pipelines(const Pipelines&) = delete;
+  Pipelines& operator=(const Pipelines&) = delete;
+};
 
 // Extra metrics, in this order (see the study's extra_metrics).
 enum Extra { uaj_angle, uaj_distance, a_error, uaj_stj_angle_error, n_extra };
@@ -54,10 +60,11 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
   r.extra.assign(n_extra, TrialRecord::kNaNd);
   if (r.failed) return;
   measure_axis_errors(id.stj, t.ie, sigma, r);
-  r.extra[uaj_angle] = angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kRadToDeg;
+  r.extra[uaj_angle] =
+      angle_between_lines(id.uaj.axis.direction, t.true_uaj.direction) * kDegreesPerRadian;
   r.extra[uaj_distance] = distance_to_line(t.dp.truth.center, id.uaj.axis);
   r.extra[a_error] = std::abs(id.distance - std::abs(t.true_uaj_to_stj.a));
-  const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kRadToDeg;
+  const double angle_as_lines = std::min(id.angle, std::numbers::pi - id.angle) * kDegreesPerRadian;
   r.extra[uaj_stj_angle_error] = std::abs(angle_as_lines - t.true_uaj_stj_angle_deg);
 }
 
@@ -86,7 +93,7 @@ void measure_axis_errors(const AxisEstimate& estimate, const gen::Arc3Trial& arc
   compare_with_kcr<6>(circle3_error(arc.truth, est), kcr_circle3(arc.truth, arc.true_points, sigma),
                       r);
   r.axis_angle_deg =
-      angle_between_lines(estimate.axis.direction, arc.true_axis.direction) * kRadToDeg;
+      angle_between_lines(estimate.axis.direction, arc.true_axis.direction) * kDegreesPerRadian;
   r.axis_distance = distance_to_line(arc.truth.center, estimate.axis);
 }
 
@@ -95,8 +102,8 @@ void run_identification_study(const std::string& experiment, const std::string& 
                               const MethodSet& methods, std::int64_t trials,
                               const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<Circle3Method> circle3 = make_circle3_methods(methods.circle2);
-  const auto chain = pipelines(circle3);
+  const Pipelines pipelines(methods);
+  const std::vector<Pipeline>& chain = pipelines.list;
   Study study;
   study.experiment = experiment;
   study.reproduces = reproduces;
@@ -115,9 +122,9 @@ void run_identification_study(const std::string& experiment, const std::string& 
       {"marker", "P8 = P_f + (0, -140, 0) mm in foot coordinates [ASSUMP]"},
       {"protocol",
        {{"dp_points", protocol.dp_count},
-        {"dp_range_deg", {protocol.dp_range.min, protocol.dp_range.max}},
+        {"dp_range_deg", {protocol.dp_range.lo, protocol.dp_range.hi}},
         {"ie_points", protocol.ie_count},
-        {"ie_range_deg", {protocol.ie_range.min, protocol.ie_range.max}}}},
+        {"ie_range_deg", {protocol.ie_range.lo, protocol.ie_range.hi}}}},
       {"sigma_mm", sigmas},
       {"sigma_note", "0.04: the seed's σ in model units (mm); 0.4 mm: a digitizer-realistic σ"},
       {"metrics",

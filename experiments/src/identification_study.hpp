@@ -10,7 +10,7 @@
 #include "arcid/experiments/experiment.hpp"
 #include "arcid/experiments/records.hpp"
 #include "arcid/experiments/scenarios.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 
 namespace arcid::exp {

@@ -1,4 +1,5 @@
 #include "arcid/generators/ankle_session.hpp"
+#include "arcid/core/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,12 +9,11 @@
 #include <numbers>
 
 #include "arcid/core/lines.hpp"
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 
 namespace arcid::gen {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // Stream ids: the subject stream is shared by every cell; the protocol stream is the cell's
 // scenario id moved by a fixed odd offset so that it never equals a measurement stream.
 constexpr std::uint64_t kSubjectStream = 0x5ab1ec7ull;
@@ -104,7 +104,8 @@ MotionRecording record_motion(const AnkleModel& model, Eigen::VectorXd dp_deg,
   const Eigen::Vector3d shift = random_unit_vector(protocol);
   for (Eigen::Index k = 0; k < n; ++k) {
     const double s = n > 1 ? std::sin(std::numbers::pi * static_cast<double>(k) / (n - 1)) : 0.0;
-    Transform3 lab_T_shank = rotation_about_line(pivot, errors.shank_rotation_deg * s * kRadPerDeg);
+    Transform3 lab_T_shank =
+        rotation_about_line(pivot, errors.shank_rotation_deg * s * kRadiansPerDegree);
     lab_T_shank.pretranslate(errors.shank_translation_mm * s * shift);
     rec.lab_T_shank.push_back(lab_T_shank);
   }
@@ -149,7 +150,7 @@ Eigen::VectorXd held_angles(double held, Eigen::Index n, const ProtocolErrors& e
 Arc3Trial digitizer_arc(const MotionRecording& rec, const Axis3& axis,
                         const Eigen::VectorXd& sweep_deg) {
   Arc3Trial arc;
-  arc.true_angles = sweep_deg * kRadPerDeg;
+  arc.true_angles = sweep_deg * kRadiansPerDegree;
   arc.true_points = rec.true_digitizer;
   arc.points = rec.digitizer;
   arc.outlier = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(rec.digitizer.cols(), false);
@@ -251,9 +252,9 @@ AnkleSession make_ankle_session(const AnkleParameters& nominal, const SubjectSpe
   s.true_stj = model.stj(motion.ie_arc_dp_deg);
   s.true_uaj_to_stj = model.uaj_to_stj(motion.ie_arc_dp_deg);
   s.true_uaj_stj_angle_deg =
-      angle_between_lines(s.true_uaj.direction, s.true_stj.direction) / kRadPerDeg;
-  const double dp_mid = 0.5 * (p.dp_range.min + p.dp_range.max);
-  const double ie_mid = 0.5 * (p.ie_range.min + p.ie_range.max);
+      angle_between_lines(s.true_uaj.direction, s.true_stj.direction) / kRadiansPerDegree;
+  const double dp_mid = 0.5 * (p.dp_range.lo + p.dp_range.hi);
+  const double ie_mid = 0.5 * (p.ie_range.lo + p.ie_range.hi);
   Engine& measurement = engines.measurement;
   Engine& protocol = engines.protocol;
   const int n_dp = std::max(motion.dp_poses, 1);

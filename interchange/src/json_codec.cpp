@@ -1,17 +1,16 @@
+#include "arcid/core/units.hpp"
 #include "arcid/interchange/json_codec.hpp"
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
 #include "arcid/core/residuals.hpp"
-#include "arcid/kinematics/design_findings.hpp"
+#include "arcid/kinematics/robot/design_findings.hpp"
 
 namespace arcid::interchange {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // A number, or NaN for the null that NaN was written as.
 double number_from(const Json& j, const std::string& where) {
@@ -44,21 +43,21 @@ Eigen::Vector3d vector3_from(const Json& j, const std::string& where) {
 
 Json dh_to_json(const char* joint, const DhParameters& p, const DhParameters& sd) {
   return {{"joint", joint},
-          {"theta_deg", p.theta * kDegPerRad},
+          {"theta_deg", p.theta * kDegreesPerRadian},
           {"d", p.d},
           {"a", p.a},
-          {"alpha_deg", p.alpha * kDegPerRad},
+          {"alpha_deg", p.alpha * kDegreesPerRadian},
           {"sd",
-           {{"theta_deg", sd.theta * kDegPerRad},
+           {{"theta_deg", sd.theta * kDegreesPerRadian},
             {"d", sd.d},
             {"a", sd.a},
-            {"alpha_deg", sd.alpha * kDegPerRad}}}};
+            {"alpha_deg", sd.alpha * kDegreesPerRadian}}}};
 }
 
 DhParameters dh_from_json(const Json& j, const std::string& where) {
-  return {number_from(field(j, "theta_deg", where), where) / kDegPerRad,
+  return {number_from(field(j, "theta_deg", where), where) / kDegreesPerRadian,
           number_from(field(j, "d", where), where), number_from(field(j, "a", where), where),
-          number_from(field(j, "alpha_deg", where), where) / kDegPerRad};
+          number_from(field(j, "alpha_deg", where), where) / kDegreesPerRadian};
 }
 
 Json fit_to_json(const AxisEstimate& e, Points3 points) {
@@ -72,7 +71,7 @@ Json fit_to_json(const AxisEstimate& e, Points3 points) {
           {"iterations", e.fit.summary.iterations},
           {"rms_residual", written ? rms(circle3_distances(points, e.fit.circle)) : kNaN},
           {"noise_sigma", e.noise_sigma},
-          {"direction_sd_deg", e.direction_sd * kDegPerRad},
+          {"direction_sd_deg", e.direction_sd * kDegreesPerRadian},
           {"point_sd", e.point_sd}};
 }
 
@@ -100,7 +99,7 @@ bool bool_from(const Json& j, const std::string& where) {
 }
 
 Json misalignment_to_json(const AxisMisalignment& m) {
-  return {{"angle_deg", m.angle * kDegPerRad},
+  return {{"angle_deg", m.angle * kDegreesPerRadian},
           {"distance_m", m.distance},
           {"max_distance_m", m.max_distance}};
 }
@@ -177,8 +176,8 @@ Json identification_to_json(const TwoAxisIdentification& id, const Identificatio
       {"fits",
        {{"uaj", fit_to_json(id.uaj, in.dorsi_plantarflexion)},
         {"stj", fit_to_json(id.stj, in.inversion_eversion)}}},
-      {"angle_deg", id.angle * kDegPerRad},
-      {"angle_sd_deg", id.angle_sd * kDegPerRad},
+      {"angle_deg", id.angle * kDegreesPerRadian},
+      {"angle_sd_deg", id.angle_sd * kDegreesPerRadian},
       {"distance", id.distance},
       {"distance_sd", id.distance_sd},
       {"common_normal",
@@ -214,8 +213,8 @@ TwoAxisIdentification identification_from_json(const Json& j) {
   const Json& axes = field(j, "axes", where);
   id.uaj.axis = axis_from_json(field(axes, "uaj", "axes"), "axes.uaj");
   id.stj.axis = axis_from_json(field(axes, "stj", "axes"), "axes.stj");
-  id.angle = number_from(field(j, "angle_deg", where), where + ".angle_deg") / kDegPerRad;
-  id.angle_sd = number_from(field(j, "angle_sd_deg", where), where) / kDegPerRad;
+  id.angle = number_from(field(j, "angle_deg", where), where + ".angle_deg") / kDegreesPerRadian;
+  id.angle_sd = number_from(field(j, "angle_sd_deg", where), where) / kDegreesPerRadian;
   id.distance = number_from(field(j, "distance", where), where + ".distance");
   id.distance_sd = number_from(field(j, "distance_sd", where), where);
   id.neutral_marker = vector3_from(field(j, "neutral_marker", where), where + ".neutral_marker");
@@ -394,8 +393,8 @@ Json tuning_to_json(const RobotTuning& t, const std::string& input, const RobotG
               {"d2_exact_m", t.d2_exact},
               {"d1_range_m", {g.d1_range.lo, g.d1_range.hi}},
               {"d2_range_m", {g.d2_range.lo, g.d2_range.hi}}};
-  if (t.output_written()) {
-    out["foot_rotation_deg"] = t.foot_rotation * kDegPerRad;
+  if (t.output_written) {
+    out["foot_rotation_deg"] = t.foot_rotation * kDegreesPerRadian;
     out["foot_offset_m"] = to_json_array(t.foot_offset);
     out["misalignment"] = {{"uaj", misalignment_to_json(t.uaj)},
                            {"stj", misalignment_to_json(t.stj)}};

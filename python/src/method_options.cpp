@@ -77,7 +77,7 @@ constexpr std::array<std::pair<const char*, Circle2Start>, 4> kStarts{{
     {"pratt", Circle2Start::pratt},
 }};
 
-// The start and stopping rule the geometric 2D fits share (LmOptions::gradient_tolerance).
+// The start and stopping rule the geometric 2D fits share (Circle2LmOptions::gradient_tolerance).
 template <typename Options>
 void read_start_and_stopping(OptionReader& r, Options& o) {
   r.read_enum("start", o.start, kStarts);
@@ -95,54 +95,60 @@ Circle2FitFn bind(Options options) {
 Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dict& options) {
   if (options.empty()) return method.fit;
   OptionReader r(method.name, options);
-  const std::string_view name = method.name;
+  // A registered variant ("landau:accelerated") starts from its own options, then takes the
+  // keyword arguments like its base method.
+  const std::string_view full = method.name;
+  const std::string_view name = full.substr(0, full.find(':'));
   Circle2FitFn fit;
   if (name == "lm") {
-    LmOptions o;
+    Circle2LmOptions o;
+    if (full == "lm:kasa-start") o.start = Circle2Start::kasa;
     read_start_and_stopping(r, o);
     r.read("initial_lambda", o.initial_lambda);
-    fit = bind<LmOptions, fit_circle_lm>(o);
+    fit = bind<Circle2LmOptions, fit_circle_lm>(o);
   } else if (name == "chernov-lesort") {
-    ChernovLesortOptions o;
+    Circle2ChernovLesortOptions o;
     read_start_and_stopping(r, o);
     r.read("initial_lambda", o.initial_lambda);
-    fit = bind<ChernovLesortOptions, fit_circle_chernov_lesort>(o);
+    fit = bind<Circle2ChernovLesortOptions, fit_circle_chernov_lesort>(o);
   } else if (name == "trust-region") {
-    TrustRegionOptions o;
-    using S = TrustRegionOptions::Strategy;
+    Circle2TrustRegionOptions o;
+    using S = Circle2TrustRegionOptions::Strategy;
+    if (full == "trust-region:dogleg") o.strategy = S::dogleg;
     read_start_and_stopping(r, o);
     r.read_enum("strategy", o.strategy,
                 std::array<std::pair<const char*, S>, 2>{
                     {{"levenberg_marquardt", S::levenberg_marquardt}, {"dogleg", S::dogleg}}});
-    fit = bind<TrustRegionOptions, fit_circle_trust_region>(o);
+    fit = bind<Circle2TrustRegionOptions, fit_circle_trust_region>(o);
   } else if (name == "landau") {
-    LandauOptions o;
+    Circle2LandauOptions o;
+    o.accelerated = full == "landau:accelerated";
     read_start_and_stopping(r, o);
     r.read("accelerated", o.accelerated);
-    fit = bind<LandauOptions, fit_circle_landau>(o);
+    fit = bind<Circle2LandauOptions, fit_circle_landau>(o);
   } else if (name == "karimaki") {
-    KarimakiOptions o;
+    Circle2KarimakiOptions o;
     r.read("correction", o.correction);
     r.read("noise_sigma", o.noise_sigma);
-    fit = bind<KarimakiOptions, fit_circle_karimaki>(o);
+    fit = bind<Circle2KarimakiOptions, fit_circle_karimaki>(o);
   } else if (name == "riemann") {
-    RiemannOptions o;
+    Circle2RiemannOptions o;
     r.read("weighted", o.weighted);
     r.read("mean_square_radius", o.mean_square_radius);
-    fit = bind<RiemannOptions, fit_circle_riemann>(o);
+    fit = bind<Circle2RiemannOptions, fit_circle_riemann>(o);
   } else if (name == "thomas") {
-    ThomasOptions o;
+    Circle2ThomasOptions o;
     r.read("raw_power_sums", o.raw_power_sums);
-    fit = bind<ThomasOptions, fit_circle_thomas>(o);
+    fit = bind<Circle2ThomasOptions, fit_circle_thomas>(o);
   }
   r.done();  // hyper, kasa, pratt, taubin and methods added later take no options here
   return fit;
 }
 
-PlaneFitCall plane_fit_with_options(const PlaneMethod& method, const py::dict& options) {
+PlaneFitFn plane_fit_with_options(const PlaneMethod& method, const py::dict& options) {
   if (options.empty()) return method.fit;
   OptionReader r(method.name, options);
-  PlaneFitCall fit;
+  PlaneFitFn fit;
   if (method.name == "lm") {
     PlaneLmOptions o;
     r.read("max_iterations", o.max_iterations);

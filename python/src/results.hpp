@@ -3,8 +3,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "arcid/fitters/axis.hpp"
 #include "arcid/fitters/registry.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 namespace arcid::py_binding {
 

@@ -176,7 +176,7 @@ void run(const std::string& experiment, const py::list& methods, std::int64_t tr
   cfg.out = out;
   cfg.quick = quick;
   cfg.progress = false;
-  exp::MethodSet method_set;
+  MethodSet method_set;
   if (!set.empty()) method_set.circle2 = set;
   {
     py::gil_scoped_release release;

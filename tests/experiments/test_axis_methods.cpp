@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <set>
 
+#include "arcid/core/units.hpp"
 #include "arcid/experiments/axis_methods.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 namespace arcid::exp {
 namespace {
@@ -82,15 +82,16 @@ TEST(AxisMethodsExperiment, ArcReferenceMatchesTheTwoAxisIdentification) {
   TrialRecord r;
   identify_axes(axis_contenders().front(), t, false, r);
   ASSERT_FALSE(r.failed);
-  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   // Both are orthogonal-distance circles from the same start; 1e-6° is far above their
   // convergence tolerance and far below the 5° errors of the cell.
-  EXPECT_NEAR(r.axis_angle_deg,
-              angle_between_lines(id.stj.axis.direction, t.isolated.stj.direction) * kRadToDeg,
-              1e-6);
-  EXPECT_NEAR(r.extra[0],
-              angle_between_lines(id.uaj.axis.direction, t.isolated.uaj.direction) * kRadToDeg,
-              1e-6);
+  EXPECT_NEAR(
+      r.axis_angle_deg,
+      angle_between_lines(id.stj.axis.direction, t.isolated.stj.direction) * kDegreesPerRadian,
+      1e-6);
+  EXPECT_NEAR(
+      r.extra[0],
+      angle_between_lines(id.uaj.axis.direction, t.isolated.uaj.direction) * kDegreesPerRadian,
+      1e-6);
 }
 
 // On exact data every method recovers both axes: the truths (lab frame of the first pose, the

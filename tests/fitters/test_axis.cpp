@@ -12,7 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "arcid/fitters/axis.hpp"
+#include "arcid/core/units.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/kinematics/transform.hpp"
 #include "arcs.hpp"
 #include "arcs3.hpp"
@@ -22,7 +23,6 @@ namespace arcid {
 namespace {
 
 using std::numbers::pi;
-constexpr double kDeg = pi / 180.0;
 
 // Noiseless arcs of ~100 mm about axes ~200 mm from the origin: rounding ~1e-13 mm, amplified by
 // the 40° arc's conditioning (~(2/α)² ≈ 10) and by the D-H construction (feet of common normals:
@@ -68,8 +68,8 @@ Chain2R ankle_like_chain() {
   Chain2R c;
   c.world_T_base = Eigen::Translation3d(120.0, -80.0, 200.0) *
                    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -1).normalized());
-  c.row0 = {10.4 * kDeg, 152.0, 56.24, 60.22 * kDeg};
-  c.row1 = {-77.3 * kDeg, 8.44, 68.0, 0.0};
+  c.row0 = {10.4 * kRadiansPerDegree, 152.0, 56.24, 60.22 * kRadiansPerDegree};
+  c.row1 = {-77.3 * kRadiansPerDegree, 8.44, 68.0, 0.0};
   return canonical(c);
 }
 
@@ -99,8 +99,8 @@ TEST(AxisFromCircle, DirectionFollowsTheMotionByTheRightHandRule) {
 
 TEST(IdentifyTwoAxes, RecoversTheDhParametersOfA2RChain) {
   const Chain2R truth = ankle_like_chain();
-  const Eigen::Matrix3Xd dp = truth.arc(true, -40 * kDeg, 30 * kDeg, 66);
-  const Eigen::Matrix3Xd ie = truth.arc(false, -20 * kDeg, 20 * kDeg, 41);
+  const Eigen::Matrix3Xd dp = truth.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66);
+  const Eigen::Matrix3Xd ie = truth.arc(false, -20 * kRadiansPerDegree, 20 * kRadiansPerDegree, 41);
   for (const char* circle : {"geometric3d", "constrained", "projected:hyper"}) {
     SCOPED_TRACE(circle);
     const TwoAxisIdentification id =
@@ -122,7 +122,7 @@ TEST(IdentifyTwoAxes, RecoversTheDhParametersOfA2RChain) {
     EXPECT_LT(id.uaj.noise_sigma, 1e-10);
     EXPECT_LT(id.distance_sd, 1e-9);
     // The identified chain reproduces both arcs.
-    for (const double q : {-30 * kDeg, 0.0, 25 * kDeg}) {
+    for (const double q : {-30 * kRadiansPerDegree, 0.0, 25 * kRadiansPerDegree}) {
       DhParameters r0 = id.dh[0], r1 = id.dh[1];
       r0.theta += q;
       r1.theta += q / 2;
@@ -138,7 +138,8 @@ TEST(IdentifyTwoAxes, IntersectingAxes) {
   c.row0.a = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66),
+                        c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::intersecting);
   EXPECT_NEAR(id.distance, 0.0, kLength);
@@ -151,7 +152,8 @@ TEST(IdentifyTwoAxes, ParallelAxes) {
   c.row0.alpha = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66),
+                        c.arc(false, -0.4, 0.4, 41));
   ASSERT_EQ(id.summary.status, FitStatus::ok);
   EXPECT_EQ(id.common_normal.kind, LinePairKind::parallel);
   EXPECT_NEAR(id.angle, 0.0, kAngle);
@@ -175,7 +177,7 @@ TEST(IdentifyTwoAxes, FailedArcIsReported) {
 
 TEST(IdentifyTwoAxes, TheSameArcTwiceIsDegenerate) {
   const Chain2R c = ankle_like_chain();
-  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 30);
+  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 30);
   const TwoAxisIdentification id = identify_two_axes(dp, dp);
   EXPECT_EQ(id.summary.status, FitStatus::degenerate_input);
   EXPECT_NE(std::string(id.summary.message).find("same axis"), std::string::npos);
@@ -189,7 +191,7 @@ TEST(IdentifyTwoAxes, ParallelAxesSayTheirFirstRowIsAConvention) {
   c.row0.alpha = 0.0;
   c = canonical(c);
   const TwoAxisIdentification id =
-      identify_two_axes(c.arc(true, -40 * kDeg, 30 * kDeg, 66), c.arc(false, -0.4, 0.4, 41));
+      identify_two_axes(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66), c.arc(false, -0.4, 0.4, 41));
   EXPECT_NE(std::string(id.summary.message).find("parallel"), std::string::npos);
   EXPECT_TRUE(std::isnan(id.dh_sd[0].theta));
   EXPECT_TRUE(std::isnan(id.dh_sd[0].d));
@@ -216,8 +218,12 @@ TEST(IdentifyTwoAxes, AFailedFitLeavesTheDhRowsNaNAndABadNeutralIndexFails) {
   }
   const TwoAxisIdentification bad_index = identify_two_axes(
       c.arc(true, -0.5, 0.5, 20), c.arc(false, -0.3, 0.3, 10), {.neutral_index = -5});
-  EXPECT_EQ(bad_index.summary.status, FitStatus::numerical_failure);
+  EXPECT_EQ(bad_index.summary.status, FitStatus::invalid_options);
   EXPECT_FALSE(bad_index.summary.output_written);
+  const TwoAxisIdentification past_end = identify_two_axes(
+      c.arc(true, -0.5, 0.5, 20), c.arc(false, -0.3, 0.3, 10), {.neutral_index = 10});
+  EXPECT_EQ(past_end.summary.status, FitStatus::invalid_options);
+  EXPECT_FALSE(past_end.summary.output_written);
 }
 
 // Every reported standard deviation (each axis's direction and point, the angle and distance
@@ -228,8 +234,8 @@ TEST(IdentifyTwoAxes, AFailedFitLeavesTheDhRowsNaNAndABadNeutralIndexFails) {
 // (centre variance read for a tilt: mm² for rad²), a wrong factor (√2), or σ² for σ.
 TEST(IdentifyTwoAxes, EveryUncertaintyMatchesMonteCarlo) {
   const Chain2R c = ankle_like_chain();
-  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kDeg, 30 * kDeg, 66);
-  const Eigen::Matrix3Xd ie = c.arc(false, -20 * kDeg, 20 * kDeg, 41);
+  const Eigen::Matrix3Xd dp = c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 66);
+  const Eigen::Matrix3Xd ie = c.arc(false, -20 * kRadiansPerDegree, 20 * kRadiansPerDegree, 41);
   const double sigma = 0.4;  // mm (docs/kinematics.md §4.2, the digitizer reading)
   const std::uint64_t seed = test::seed_for("UncertaintyMatchesMonteCarlo");
   constexpr int kTrials = 400;
@@ -291,7 +297,7 @@ TEST(EstimateAxis, CovarianceFieldsAreConsistent) {
   const Chain2R c = ankle_like_chain();
   const double sigma = 0.4;
   const AxisEstimate e = estimate_axis(
-      test::add_noise(c.arc(true, -40 * kDeg, 30 * kDeg, 400), sigma, test::seed_for("Cov")));
+      test::add_noise(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 400), sigma, test::seed_for("Cov")));
   ASSERT_TRUE(e.fit.summary.ok());
   const Eigen::Matrix<double, 6, 6>& cov = e.covariance;
   ASSERT_TRUE(cov.allFinite());
@@ -301,7 +307,7 @@ TEST(EstimateAxis, CovarianceFieldsAreConsistent) {
   EXPECT_DOUBLE_EQ(e.direction_sd, std::sqrt(cov(3, 3) + cov(4, 4)));
   EXPECT_NEAR(e.noise_sigma / sigma, 1.0, 0.1);
   // Too few points for residual degrees of freedom: NaN, not a number made up.
-  const AxisEstimate three = estimate_axis(c.arc(true, -40 * kDeg, 30 * kDeg, 3));
+  const AxisEstimate three = estimate_axis(c.arc(true, -40 * kRadiansPerDegree, 30 * kRadiansPerDegree, 3));
   EXPECT_TRUE(std::isnan(three.direction_sd));
   EXPECT_TRUE(std::isnan(three.point_sd));
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "arcid/core/lines.hpp"
+#include "arcid/core/units.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
 #include "arcid/fitters/axis/gl.hpp"
 #include "arcid/fitters/axis_method.hpp"
@@ -26,7 +27,6 @@ namespace arcid {
 namespace {
 
 using std::numbers::pi;
-constexpr double kDeg = pi / 180.0;
 
 // Exact data: coordinates ~300 mm carry rounding ~1e-13 mm; a 60° arc's conditioning and the
 // pose fits amplify it by ≲ 10², so 1e-9 (radians, and of the cluster size) leaves a margin of
@@ -57,7 +57,7 @@ class ExactRecovery : public ::testing::TestWithParam<Case> {};
 TEST_P(ExactRecovery, EveryMethodRecoversTheAxis) {
   gen::HingeScene scene = gen::ankle_scene();
   if (GetParam().moving_proximal) gen::move_proximal(scene);
-  const auto angles = gen::arc_angles(-20 * kDeg, 40 * kDeg, 20);
+  const auto angles = gen::arc_angles(-20 * kRadiansPerDegree, 40 * kRadiansPerDegree, 20);
   const MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
   const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
   const Axis3 truth = gen::lab_axis(scene, scene.axis);
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(AxisMethods, ExactRecovery,
 
 TEST(AxisMethods, DefaultReferenceIsTheDistalCentroidAndSignFollowsTheMotion) {
   const gen::HingeScene scene = gen::ankle_scene();
-  const auto forward = gen::arc_angles(0.0, 50 * kDeg, 12);
+  const auto forward = gen::arc_angles(0.0, 50 * kRadiansPerDegree, 12);
   auto backward = forward;
   std::reverse(backward.begin(), backward.end());
   const MarkerTrajectories a = gen::distal_trajectories(scene, forward);
@@ -114,8 +114,9 @@ TEST(AxisMethods, TwoAxisRecoversBothAxesFromACombinedMotion) {
     std::vector<Eigen::Vector2d> angles;
     for (int k = 0; k < 40; ++k) {  // ~2 cycles of circumduction, both joints through zero
       const double t = 2 * pi * 2.0 * k / 40;
-      angles.emplace_back(25 * kDeg * std::sin(t),
-                          15 * kDeg * std::sin(1.5 * t + 0.4) - 15 * kDeg * std::sin(0.4));
+      angles.emplace_back(25 * kRadiansPerDegree * std::sin(t),
+                          15 * kRadiansPerDegree * std::sin(1.5 * t + 0.4) -
+                              15 * kRadiansPerDegree * std::sin(0.4));
     }
     const MarkerTrajectories distal = gen::distal_trajectories(scene, angles, true);
     const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 40);
@@ -144,7 +145,7 @@ TEST(AxisMethods, TwoAxisRecoversBothAxesFromACombinedMotion) {
 TEST(AxisMethods, TwoAxisNeedsBothJointsToMove) {
   const gen::HingeScene scene = gen::ankle_scene();
   const MarkerTrajectories distal =
-      gen::distal_trajectories(scene, gen::arc_angles(0.0, 40 * kDeg, 20), true);
+      gen::distal_trajectories(scene, gen::arc_angles(0.0, 40 * kRadiansPerDegree, 20), true);
   EXPECT_EQ(find_axis_method("two-axis")->fit({.distal = &distal}).summary.status,
             FitStatus::degenerate_input);
 }
@@ -195,7 +196,8 @@ TEST(AxisIdentities, GlWithOneMarkerIsThePlaneNormalAndTheKasaCentre) {
 
 TEST(AxisIdentities, MfhaEqualsSaraDirectionForTwoFrames) {
   const gen::HingeScene scene = gen::ankle_scene();
-  MarkerTrajectories t = gen::distal_trajectories(scene, gen::arc_angles(0.0, 30 * kDeg, 2));
+  MarkerTrajectories t =
+      gen::distal_trajectories(scene, gen::arc_angles(0.0, 30 * kRadiansPerDegree, 2));
   boost::random::mt19937_64 engine(5);
   boost::random::normal_distribution<double> normal(0.0, 0.5);
   for (Eigen::Index i = 0; i < t.positions.size(); ++i) t.positions.data()[i] += normal(engine);
@@ -232,7 +234,7 @@ TEST(AxisStatistics, BclsRemovesTheFirstOrderBiasOfGlOnAShortArc) {
   // of higher order: measured −0.37 ± 0.11 mm here against gl's +8.3 ± 0.08 mm, so the check is a
   // tenfold reduction, not "no bias at all", which 2000 trials can resolve as false.
   constexpr int kTrials = 2000;
-  const double R = 60.0, phi = 40 * kDeg, sigma = 0.5;
+  const double R = 60.0, phi = 40 * kRadiansPerDegree, sigma = 0.5;
   boost::random::mt19937_64 engine(20261217);
   boost::random::normal_distribution<double> normal(0.0, sigma);
   const Eigen::Vector3d centre(10, 20, 30), u(std::cos(phi / 2), std::sin(phi / 2), 0);
@@ -274,7 +276,7 @@ FitStatus status_of(const AxisMethod& m, const AxisInput& input) {
 
 TEST(AxisBadInput, EveryMethodGivesAStatus) {
   const gen::HingeScene scene = gen::ankle_scene();
-  const auto angles = gen::arc_angles(0.0, 40 * kDeg, 20);
+  const auto angles = gen::arc_angles(0.0, 40 * kRadiansPerDegree, 20);
   const MarkerTrajectories good = gen::distal_trajectories(scene, angles);
   const MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
   const MarkerTrajectories two = select_markers(good, std::vector<std::string>{"D0", "D1"});
@@ -325,7 +327,7 @@ TEST(AxisBadInput, EveryMethodGivesAStatus) {
 TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
   gen::HingeScene scene = gen::ankle_scene();
   gen::move_proximal(scene);
-  const auto angles = gen::arc_angles(-10 * kDeg, 50 * kDeg, 24);
+  const auto angles = gen::arc_angles(-10 * kRadiansPerDegree, 50 * kRadiansPerDegree, 24);
   MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
   MarkerTrajectories proximal = gen::proximal_trajectories(scene, 24);
   // D1 unseen in frames 3 and 7, P2 unseen in frame 10 (three NaNs = missing, not invalid).

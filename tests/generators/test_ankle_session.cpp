@@ -2,17 +2,15 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 #include <thread>
 #include <vector>
 
+#include "arcid/core/units.hpp"
 #include "arcid/generators/ankle_session.hpp"
-#include "arcid/kinematics/ankle_workspace.hpp"
+#include "arcid/kinematics/ankle/workspace.hpp"
 
 namespace arcid::gen {
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The seed's simulated protocol (66 DP and 41 IE points over the full ranges) without any error.
 SessionMotion seed_motion() {
@@ -159,12 +157,12 @@ TEST(AnkleSession, ShankMotionPeaksMidMotionAndIsZeroAtTheFirstPose) {
   const AnkleSession s = draw(errors, motion);
   EXPECT_TRUE(s.ie.lab_T_shank[0].matrix().isIdentity(0.0));
   const Transform3& mid = s.ie.lab_T_shank[10];
-  EXPECT_NEAR(Eigen::AngleAxisd(mid.linear()).angle(), 6.0 * kRadPerDeg, 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(mid.linear()).angle(), 6.0 * kRadiansPerDegree, 1e-12);
   // The pivot (UAJ point) moves by the translation only.
   const Eigen::Vector3d pivot = AnkleModel().uaj().point;
   EXPECT_NEAR((mid * pivot - pivot).norm(), 9.0, 1e-9);
   for (const auto& pose : s.ie.lab_T_shank) {
-    EXPECT_LE(Eigen::AngleAxisd(pose.linear()).angle(), 6.0 * kRadPerDeg + 1e-12);
+    EXPECT_LE(Eigen::AngleAxisd(pose.linear()).angle(), 6.0 * kRadiansPerDegree + 1e-12);
   }
 }
 
@@ -191,8 +189,8 @@ TEST(AnkleSession, SubjectsSpreadAsIsmanAndInman) {
   for (int i = 0; i < kSubjects; ++i) {
     Engine engine = trial_engine(5, 0, static_cast<std::uint64_t>(i));
     const AnkleParameters p = draw_subject(nominal, SubjectSpec{}, engine);
-    st += std::pow((std::asin(p.uaj_direction.x()) - t0) / kRadPerDeg, 2);
-    se += std::pow((std::asin(p.stj_direction.x()) - e0) / kRadPerDeg, 2);
+    st += std::pow((std::asin(p.uaj_direction.x()) - t0) / kRadiansPerDegree, 2);
+    se += std::pow((std::asin(p.stj_direction.x()) - e0) / kRadiansPerDegree, 2);
     ss += std::pow(p.marker_from_pf.norm() / nominal.marker_from_pf.norm() - 1.0, 2);
   }
   // Sample sds of 2000 normal draws: relative SE 1.6 %; ±8 % is 5 SE.

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "arcid/kinematics/design_findings.hpp"
-#include "arcid/kinematics/patient_axes_input.hpp"
+#include "arcid/kinematics/robot/design_findings.hpp"
+#include "arcid/kinematics/robot/patient_axes_input.hpp"
 
 namespace arcid {
 namespace {

@@ -8,13 +8,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_jacobian.hpp"
+#include "arcid/core/units.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
 
 namespace arcid {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST(RobotDesign, SeedModeReproducesTheSeedsForceAndSpeed) {
   const DesignCheck c = run_design_check(seed_robot_geometry());
@@ -68,8 +67,9 @@ TEST(RobotDesign, LegLengthExtremesAreThoseOfTheGrid) {
   const RobotGeometry g = seed_robot_geometry();
   const DesignCheck c = run_design_check(g);
   const auto lengths_at = [&](const DesignPose& p) {
-    return leg_lengths(with_settings(g, p.d1, p.d2),
-                       Eigen::Vector2d(p.theta_dp_deg * kDegree, p.theta_ie_deg * kDegree));
+    return leg_lengths(
+        with_settings(g, p.d1, p.d2),
+        Eigen::Vector2d(p.theta_dp_deg * kRadiansPerDegree, p.theta_ie_deg * kRadiansPerDegree));
   };
   EXPECT_EQ(lengths_at(c.at_shortest).minCoeff(), c.leg_length.lo);
   EXPECT_EQ(lengths_at(c.at_longest).maxCoeff(), c.leg_length.hi);
@@ -92,10 +92,9 @@ TEST(RobotDesign, SingularCurveInsideTheWorkspace) {
       // The reported crossing is a root of det J_q (bisected to ~1e-14°; det' ~ 1e-2 m²/rad).
       const double dp = s.crossing_theta_dp_deg[0];
       const RobotGeometry gs = with_settings(g, s.d1, s.d2);
-      EXPECT_LT(
-          std::abs(
-              robot_state(gs, Eigen::Vector2d(dp * kDegree, 0)).constrained_jacobian.determinant()),
-          1e-12);
+      EXPECT_LT(std::abs(robot_state(gs, Eigen::Vector2d(dp * kRadiansPerDegree, 0))
+                             .constrained_jacobian.determinant()),
+                1e-12);
       EXPECT_GT(dp, 0.0);
       EXPECT_LT(dp, 30.0);
     }
@@ -133,7 +132,7 @@ TEST(RobotDesign, NonSingularWorkspaceGivesTheGridMaximumForce) {
       for (int a = -40; a <= -20; ++a) {
         for (int e = -5; e <= 5; ++e) {
           const Eigen::Matrix2d jq =
-              robot_state(gs, Eigen::Vector2d(a * kDegree, e * kDegree)).constrained_jacobian;
+              robot_state(gs, Eigen::Vector2d(a * kRadiansPerDegree, e * kRadiansPerDegree)).constrained_jacobian;
           positive = positive || jq.determinant() > 0;
           negative = negative || jq.determinant() < 0;
           force = std::max(force, 200.0 * jq.inverse().colwise().norm().maxCoeff());

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "arcid/kinematics/robot_jacobian.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/core/units.hpp"
+#include "arcid/kinematics/robot/jacobian.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 #include "eigen_assert.hpp"
 
 namespace arcid {
@@ -42,7 +43,7 @@ TEST(RobotTrajectory, ForcesBalanceTheAnkleTorquesAndTheDefaultCrossesTheSingula
   EXPECT_TRUE(t.crosses_singular_curve);
   EXPECT_GT(t.peak_actuator_force, 1e4);
   for (const TrajectorySample& s : t.samples) {
-    const RobotState st = robot_state(g, s.angles_deg * (std::numbers::pi / 180.0));
+    const RobotState st = robot_state(g, s.angles_deg * kRadiansPerDegree);
     const Eigen::Vector2d q = st.constrained_jacobian.transpose() * s.actuator_forces;
     // Relative to the forces: J_q is ill conditioned near the curve.
     EXPECT_NEAR(q(0), e.ankle_torques(0), 1e-9 * (1 + s.actuator_forces.norm()));
@@ -75,7 +76,6 @@ TEST(RobotTrajectory, RefusesSweepsOutsideTheRangesOrTooFast) {
   EXPECT_EQ(robot_trajectory(g, bad).status, TrajectoryStatus::invalid_exercise);
 }
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 TEST(RobotTrajectory, AngularVelocityIsTheDerivativeOfThePlatformRotationAtEverySample) {
   // ω from R(t): R(t+dt)·R(t−dt)ᵀ = exp([ω]× 2dt) + O(dt³), so the rotation angle of that
@@ -89,7 +89,7 @@ TEST(RobotTrajectory, AngularVelocityIsTheDerivativeOfThePlatformRotationAtEvery
   const RobotTrajectory t = robot_trajectory(g, e);
   ASSERT_TRUE(t.ok()) << t.message;
   const auto rotation = [&](const TrajectorySample& s) -> Eigen::Matrix3d {
-    return base_T_platform(g, s.angles_deg * kDegree).linear();
+    return base_T_platform(g, s.angles_deg * kRadiansPerDegree).linear();
   };
   double worst = 0.0, peak = 0.0;
   for (std::size_t k = 1; k + 1 < t.samples.size(); ++k) {
@@ -118,7 +118,7 @@ TEST(RobotTrajectory, TooFastForEachJointAloneAndForTheirCombination) {
   const RobotGeometry g = seed_robot_geometry();
   for (const bool dp : {true, false}) {
     const double amplitude = dp ? 30.0 : 20.0;
-    const double rate_per_hz = amplitude * kDegree * 2 * std::numbers::pi;
+    const double rate_per_hz = amplitude * kRadiansPerDegree * 2 * std::numbers::pi;
     const double f_ok = 9.5 / rate_per_hz, f_fast = 10.5 / rate_per_hz;
     const RobotTrajectory slow = robot_trajectory(g, single_joint(dp, amplitude, f_ok));
     ASSERT_TRUE(slow.ok()) << (dp ? "dp " : "ie ") << slow.message;
@@ -131,9 +131,9 @@ TEST(RobotTrajectory, TooFastForEachJointAloneAndForTheirCombination) {
   // with the axes ~60° apart is ≈ 12 rad/s > 10, although each joint alone is within the bound.
   Exercise both;
   both.duration = 1.0;
-  both.dp = SineSweep{-5.0, 30.0, 7.0 / (30.0 * kDegree * 2 * std::numbers::pi), 0.0};
-  both.ie = SineSweep{0.0, 20.0, 7.0 / (20.0 * kDegree * 2 * std::numbers::pi), 0.0};
-  const RobotState at_start = robot_state(g, Eigen::Vector2d(-5.0 * kDegree, 0.0));
+  both.dp = SineSweep{-5.0, 30.0, 7.0 / (30.0 * kRadiansPerDegree * 2 * std::numbers::pi), 0.0};
+  both.ie = SineSweep{0.0, 20.0, 7.0 / (20.0 * kRadiansPerDegree * 2 * std::numbers::pi), 0.0};
+  const RobotState at_start = robot_state(g, Eigen::Vector2d(-5.0 * kRadiansPerDegree, 0.0));
   const double combined =
       (at_start.passive_twists.bottomRows<3>() * Eigen::Vector2d(7.0, 7.0)).norm();
   ASSERT_GT(combined, 10.5);

@@ -12,12 +12,13 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/types.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
-#include "run_fit.hpp"
 
 namespace arcid::detail {
 
@@ -76,6 +77,19 @@ Circle2Fit run_algebraic_fit(Points2 points, Eigen::Index min_points,
     }
   }
   return run_circle2_fit(points, min_points, accurate);
+}
+
+// The same, after `options.validate()`: options out of range give invalid_options before the
+// points are read.
+template <typename Options, typename Kernel>
+Circle2Fit run_algebraic_fit(Points2 points, const Options& options, Eigen::Index min_points,
+                             const AlgebraicConstraint& constraint, Kernel&& accurate) {
+  if (const OptionsError bad = options.validate()) {
+    Circle2Fit out;
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
+  return run_algebraic_fit(points, min_points, constraint, std::forward<Kernel>(accurate));
 }
 
 }  // namespace arcid::detail

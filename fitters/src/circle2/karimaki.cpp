@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 namespace {
@@ -39,11 +39,12 @@ double mean_chi2(const Eigen::Matrix4d& M, double rho, double phi, double d) {
 
 }  // namespace
 
-KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const KarimakiOptions& options) {
+KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
+                                                const Circle2KarimakiOptions& options) {
   Normalized result;
   Eigen::Index origin_index = 0;
   KarimakiFit out;
-  out.fit = detail::run_circle2_fit(points, 3, [&](Points2 p, const Normalization2& norm) {
+  out.fit = detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     const Eigen::Index n = p.cols();
     origin_index = n / 3;
     result.scale = norm.scale;
@@ -149,7 +150,7 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points, const KarimakiOp
   return out;
 }
 
-Circle2Fit fit_circle_karimaki(Points2 points, const KarimakiOptions& options) {
+Circle2Fit fit_circle_karimaki(Points2 points, const Circle2KarimakiOptions& options) {
   return fit_circle_karimaki_with_covariance(points, options).fit;
 }
 

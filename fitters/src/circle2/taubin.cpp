@@ -5,13 +5,13 @@
 
 #include "algebraic_moments.hpp"
 #include "algebraic_svd.hpp"
-#include "run_fit.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
 
-Circle2Fit fit_circle_taubin(Points2 points, const TaubinOptions& /*options*/) {
+Circle2Fit fit_circle_taubin(Points2 points, const Circle2TaubinOptions& options) {
   return detail::run_algebraic_fit(
-      points, 3, detail::kTaubinConstraint, [](Points2 p, const Normalization2& norm) {
+      points, options, 3, detail::kTaubinConstraint, [](Points2 p, const Normalization2& norm) {
         // R factor of Z' = [z − 1, u, v, 1] (streamed, no n-sized storage; algebraic_svd.hpp). M_z
         // is 1 up to rounding by construction of the normalization, so z − 1 is already nearly
         // centred; the exact centring by M_z = 1 + δ is the column operation T below, which then

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "../iteration.hpp"
+#include "arcid/fitters/circle2/run_fit.hpp"
 #include "geometric.hpp"
-#include "run_fit.hpp"
 #include "start.hpp"
 
 namespace arcid {
@@ -45,8 +45,8 @@ class GeometricResiduals final : public ceres::CostFunction {
 
 }  // namespace
 
-Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& options) {
-  return detail::run_circle2_fit(points, 3, [&](Points2 p, const Normalization2& norm) {
+Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptions& options) {
+  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
     const Eigen::Matrix2Xd q = norm.apply(p);
@@ -59,9 +59,10 @@ Circle2Fit fit_circle_trust_region(Points2 points, const TrustRegionOptions& opt
     problem.SetParameterLowerBound(theta, 2, 0.0);  // R ≤ 0 is never a circle
 
     ceres::Solver::Options solver;
-    solver.trust_region_strategy_type = options.strategy == TrustRegionOptions::Strategy::dogleg
-                                            ? ceres::DOGLEG
-                                            : ceres::LEVENBERG_MARQUARDT;
+    solver.trust_region_strategy_type =
+        options.strategy == Circle2TrustRegionOptions::Strategy::dogleg
+            ? ceres::DOGLEG
+            : ceres::LEVENBERG_MARQUARDT;
     solver.linear_solver_type = ceres::DENSE_QR;
     // Ceres tests max_j |g_j| with g = Jᵀr of ½Σr², i.e. n times our per-point gradient.
     const double n = static_cast<double>(q.cols());

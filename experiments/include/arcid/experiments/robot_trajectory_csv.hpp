@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "arcid/kinematics/robot_trajectory.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
 
 namespace arcid::exp {
 

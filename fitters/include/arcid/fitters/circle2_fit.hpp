@@ -23,7 +23,7 @@ struct Circle2Fit {
   FitSummary summary;
 };
 
-// A 2D circle fitter with its default options (the registry's Circle2Method::fit). A callable,
+// A 2D circle fitter with its options bound (the registry's Circle2Method::fit). A callable,
 // not a plain function pointer, so a method may carry state: options chosen at run time, or a
 // fitter written in another language (the Python module's methods). The experiments call it from
 // several threads at once, so it must be safe to call concurrently.

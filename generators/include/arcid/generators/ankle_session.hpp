@@ -22,7 +22,7 @@
 #include "arcid/generators/ankle_protocol.hpp"
 #include "arcid/generators/engine.hpp"
 #include "arcid/generators/noise.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
 #include "arcid/kinematics/transform.hpp"
 
 namespace arcid::gen {

@@ -24,12 +24,12 @@
 
 #include "arcid/core/length_unit.hpp"
 #include "arcid/core/types.hpp"
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/fitters/observability.hpp"
-#include "arcid/kinematics/patient_axes_input.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_trajectory.hpp"
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/robot/patient_axes_input.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/trajectory.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 
 namespace arcid::interchange {
 

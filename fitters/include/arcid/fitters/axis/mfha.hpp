@@ -1,6 +1,6 @@
 #pragma once
-#include <numbers>
 
+#include "arcid/core/units.hpp"
 #include "arcid/fitters/axis_method.hpp"
 
 namespace arcid {
@@ -9,7 +9,7 @@ struct MfhaOptions {
   // Pairs rotating less than this are skipped: a helical axis's position error grows like
   // cot(φ/2)·noise, so small rotations carry no position information (1°, the flag of Ancillao
   // et al. 2022 for unreliable finite helical axes).
-  double min_angle = std::numbers::pi / 180.0;
+  double min_angle = kRadiansPerDegree;
 };
 
 // Mean finite helical axis, Ehrig & Heller 2019, J Biomech 84:4 (weights w = sin²(φ/2), all

@@ -1,16 +1,17 @@
 #pragma once
+#include "arcid/fitters/circle2/iteration_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 
 namespace arcid {
 
-struct ChernovLesortOptions {
+struct Circle2ChernovLesortOptions {
   Circle2Start start = Circle2Start::hyper;
   // Outer iterations (accepted or finally rejected steps); hitting it gives max_iterations with
   // the last iterate. Slower than plain LM (Chernov & Lesort 2005, §6): on an arc it takes about
   // as many steps, but crossing from one side of a flat sample to the other (the W example) takes
   // a few dozen.
   int max_iterations = 500;
-  // The shared geometric stopping rule (LmOptions::gradient_tolerance): converged when
+  // The shared geometric stopping rule (Circle2LmOptions::gradient_tolerance): converged when
   // max_j |∂(F/2n)/∂θ_j| ≤ gradient_tolerance · max(1, R) with θ = (a, b, R) in normalized
   // coordinates, evaluated at the circle the current (A, D, ϑ) describes. The same rule as lm,
   // trust-region and landau, so all four agree to the same accuracy.
@@ -19,6 +20,11 @@ struct ChernovLesortOptions {
   // (as in lm), never below 1e-20. In normalized coordinates A, D and ϑ are all O(1) near the
   // data, so λI is balanced.
   double initial_lambda = 0.01;
+  // validate_iteration_options; initial_lambda not +∞ (≤ 0 or NaN start at the floor).
+  [[nodiscard]] OptionsError validate() const {
+    if (initial_lambda > std::numeric_limits<double>::max()) return "initial_lambda is infinite";
+    return validate_iteration_options(max_iterations, gradient_tolerance);
+  }
 };
 
 // Chernov–Lesort geometric fit: minimise F = Σd_i² over the algebraic circle
@@ -37,6 +43,6 @@ struct ChernovLesortOptions {
 // symmetric data hold the iterates on: docs/methods.md §2.12), it is restarted once from that line
 // (A = 0). A result at or beyond a line (|A| → 0, or F not below the line's) is degenerate_input,
 // never ok. Needs 3 points.
-Circle2Fit fit_circle_chernov_lesort(Points2 points, const ChernovLesortOptions& options = {});
+Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options = {});
 
 }  // namespace arcid

@@ -3,7 +3,7 @@
 
 namespace arcid {
 
-struct RiemannOptions {
+struct Circle2RiemannOptions {
   // false: Lillekjendlie's unweighted plane fit. true: Strandlie, Wroldsen, Frühwirth &
   // Lillekjendlie's weights w_i = (1 + z_i)², which make the plane residuals equal to the
   // planar algebraic residuals (docs/methods.md §2.5, "SWFL").
@@ -13,6 +13,12 @@ struct RiemannOptions {
   // points land and so changes the estimate. ¼ is the scale of Chernov's SWFL code (division by
   // 2√⟨z⟩).
   double mean_square_radius = 0.25;
+  [[nodiscard]] OptionsError validate() const {
+    if (!finite_positive(mean_square_radius)) {
+      return "mean_square_radius must be finite and positive";
+    }
+    return std::nullopt;
+  }
 };
 
 // Riemann-sphere fit: B. Lillekjendlie, "Circular arcs fitted on a Riemann sphere", CVIU 67(3)
@@ -27,6 +33,6 @@ struct RiemannOptions {
 // fit here always runs on data centred at their centroid and scaled to a fixed ⟨z⟩, and the
 // sphere is symmetric about its Z axis, so the result is equivariant under translation,
 // rotation and scaling of the input. Needs 3 points.
-Circle2Fit fit_circle_riemann(Points2 points, const RiemannOptions& options = {});
+Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options = {});
 
 }  // namespace arcid

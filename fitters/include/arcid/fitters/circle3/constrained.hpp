@@ -3,9 +3,13 @@
 
 namespace arcid {
 
-struct ConstrainedCircle3Options {
+struct Circle3ConstrainedOptions {
   PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
   int max_iterations = 100;
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // Sphere fit with the centre constrained to the fitted plane (dissertation §4.2 Step 2, eq. 11):
@@ -17,6 +21,6 @@ struct ConstrainedCircle3Options {
 // data, started from the centroid and the rms distance to it; a step that raises the cost is
 // halved (at most 20 times). The objective is algebraic (Kåsa-like in the plane), so the fit is
 // exact on exact data but biased under noise on short arcs. Needs 3 points.
-Circle3Fit fit_circle3_constrained(Points3 points, const ConstrainedCircle3Options& options = {});
+Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptions& options = {});
 
 }  // namespace arcid

@@ -3,8 +3,9 @@
 
 namespace arcid {
 
-struct ProjectedCircle3Options {
-  PlaneFitFn plane_fit = nullptr;  // nullptr: fit_plane_svd
+struct Circle3ProjectedOptions {
+  PlaneFitFn plane_fit = nullptr;                                       // nullptr: fit_plane_svd
+  [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // nullptr is the default
 };
 
 // Project, fit in 2D, map back (dissertation §4.3 Step 2, eq. 12). With the fitted plane (n, o):
@@ -16,6 +17,6 @@ struct ProjectedCircle3Options {
 // keeps the centre on the plane when p₁ is noisy. Any 2D fitter works; its status (e.g.
 // too_few_points below its minimum) is passed through.
 Circle3Fit fit_circle3_projected(Points3 points, const Circle2FitFn& circle2_fit,
-                                 const ProjectedCircle3Options& options = {});
+                                 const Circle3ProjectedOptions& options = {});
 
 }  // namespace arcid

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "arcid/core/length_unit.hpp"
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 
 namespace arcid {
 

@@ -28,9 +28,9 @@
 #include <string_view>
 
 #include "arcid/core/types.hpp"
-#include "arcid/kinematics/ankle_model.hpp"
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/ankle/model.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 #include "arcid/kinematics/transform.hpp"
 
 namespace arcid {
@@ -62,6 +62,7 @@ enum class TuningStatus {
   degenerate_axes,   // UAJ vertical or parallel to the midsagittal plane, or STJ parallel to
                      // the sole; no output
   non_finite_input,  // NaN/Inf or zero direction; no output
+  not_run,           // tune_robot was not called
 };
 std::string_view to_string(TuningStatus status);
 
@@ -84,9 +85,10 @@ struct AxisMisalignment {
 };
 
 struct RobotTuning {
-  TuningStatus status = TuningStatus::non_finite_input;
+  TuningStatus status = TuningStatus::not_run;
   std::string_view message = "tuning was not run";
-  double d1 = kNaN;  // the settings to use, m
+  bool output_written = false;  // the settings below are written (ok, clamped, out_of_range)
+  double d1 = kNaN;             // the settings to use, m
   double d2 = kNaN;
   double d1_exact = kNaN;  // before clamping, m
   double d2_exact = kNaN;
@@ -97,10 +99,6 @@ struct RobotTuning {
   AxisMisalignment uaj;
   AxisMisalignment stj;
   DesignCheck design;  // the design check re-run at (d1, d2)
-  [[nodiscard]] bool output_written() const {
-    return status == TuningStatus::ok || status == TuningStatus::clamped ||
-           status == TuningStatus::out_of_range;
-  }
 };
 
 RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient,

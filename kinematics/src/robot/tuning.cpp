@@ -1,4 +1,4 @@
-#include "arcid/kinematics/robot_tuning.hpp"
+#include "arcid/kinematics/robot/tuning.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +53,8 @@ std::string_view to_string(TuningStatus status) {
       return "degenerate_axes";
     case TuningStatus::non_finite_input:
       return "non_finite_input";
+    case TuningStatus::not_run:
+      return "not_run";
   }
   return "unknown";
 }
@@ -142,6 +144,7 @@ RobotTuning tune_robot(const RobotGeometry& g, const PatientAxes& patient, const
   t.d1 = o.clamp_to_ranges ? std::clamp(t.d1_exact, g.d1_range.lo, g.d1_range.hi) : t.d1_exact;
   t.d2 = o.clamp_to_ranges ? std::clamp(t.d2_exact, g.d2_range.lo, g.d2_range.hi) : t.d2_exact;
   const bool out = !g.d1_range.contains(t.d1_exact) || !g.d2_range.contains(t.d2_exact);
+  t.output_written = true;
   if (!out) {
     t.status = TuningStatus::ok;
     t.message = "settings inside the adjustable ranges";

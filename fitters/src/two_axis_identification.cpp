@@ -1,4 +1,4 @@
-#include "arcid/fitters/axis.hpp"
+#include "arcid/fitters/two_axis_identification.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -104,7 +104,7 @@ Axis3 axis_from_circle(const Circle3& circle, Points3 points) {
 
 AxisEstimate estimate_axis(Points3 points, const PlaneMethod* plane, const Circle3Method* circle) {
   AxisEstimate est;
-  est.fit = circle_or_default(circle).fit(points, plane_or_default(plane));
+  est.fit = circle_or_default(circle).fit(points, plane_or_default(plane).fit);
   if (!est.fit.summary.output_written) return est;
   const Circle3& c = est.fit.circle;
   est.axis = axis_from_circle(c, points);
@@ -129,6 +129,10 @@ AxisEstimate estimate_axis(Points3 points, const PlaneMethod* plane, const Circl
 TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 inversion_eversion,
                                         const TwoAxisOptions& options) {
   TwoAxisIdentification out;
+  if (const OptionsError bad = options.validate()) {
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
   out.uaj = estimate_axis(dorsi_plantarflexion, options.plane, options.circle);
   out.stj = estimate_axis(inversion_eversion, options.plane, options.circle);
   if (!out.uaj.fit.summary.output_written) {
@@ -141,8 +145,9 @@ TwoAxisIdentification identify_two_axes(Points3 dorsi_plantarflexion, Points3 in
                               "the inversion/eversion (STJ) arc could not be fitted");
     return out;
   }
-  if (options.neutral_index < -1 || options.neutral_index >= inversion_eversion.cols()) {
-    out.summary = fit_failure(FitStatus::numerical_failure, "neutral_index is out of range");
+  if (options.neutral_index >= inversion_eversion.cols()) {
+    out.summary = fit_failure(FitStatus::invalid_options,
+                              "neutral_index is beyond the inversion/eversion points");
     return out;
   }
   Eigen::Index neutral = options.neutral_index;

@@ -1,4 +1,4 @@
-#include "arcid/kinematics/design_findings.hpp"
+#include "arcid/kinematics/robot/design_findings.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "arcid/kinematics/robot_design.hpp"
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/design.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
 
 namespace arcid {
 

@@ -1,11 +1,14 @@
-// Shared prologue/epilogue of the 2D fitters (internal): validate → normalize → fit → check →
-// denormalize. Each fitter supplies only its kernel, which works in normalized coordinates
-// (centroid at 0, rms radius 1), so thresholds inside kernels are relative by construction.
+// The prologue/epilogue every 2D fitter runs, built-in or a user's: check the options → validate
+// the points → normalize → kernel → check the circle → denormalize. A fitter supplies only its
+// kernel, which works in normalized coordinates (centroid at 0, rms radius 1), so thresholds
+// inside kernels are relative by construction; the guarantees of circle2_fit.hpp (a status for
+// every outcome, NaN when nothing is written, no collinear "circle") then hold for it too.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/points.hpp"
@@ -77,6 +80,19 @@ Circle2Fit run_circle2_fit(Points2 points, Eigen::Index min_points, Kernel&& ker
     return out;
   }
   return finish_circle2_fit(kernel(points, norm), norm);
+}
+
+// The same, after `options.validate()`: options out of range give invalid_options before the
+// points are read.
+template <typename Options, typename Kernel>
+Circle2Fit run_circle2_fit(Points2 points, const Options& options, Eigen::Index min_points,
+                           Kernel&& kernel) {
+  if (const OptionsError bad = options.validate()) {
+    Circle2Fit out;
+    out.summary = fit_failure(FitStatus::invalid_options, *bad);
+    return out;
+  }
+  return run_circle2_fit(points, min_points, std::forward<Kernel>(kernel));
 }
 
 // The algebraic circle A·z + B·u + C·v + D = 0 (docs/methods.md §1.2) as a circle; NaN radius when

@@ -1,4 +1,4 @@
-#include "arcid/kinematics/patient_axes_input.hpp"
+#include "arcid/kinematics/robot/patient_axes_input.hpp"
 
 #include <Eigen/LU>
 #include <stdexcept>

@@ -1,13 +1,12 @@
-#include "arcid/kinematics/robot_geometry.hpp"
+#include "arcid/kinematics/robot/geometry.hpp"
+#include "arcid/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
 
 namespace arcid {
 
-namespace {
-constexpr double kDegree = std::numbers::pi / 180.0;
-}  // namespace
+namespace {}  // namespace
 
 std::string_view to_string(StjReading reading) {
   switch (reading) {
@@ -29,8 +28,8 @@ std::optional<StjReading> stj_reading_from_string(std::string_view text) {
 }
 
 Eigen::Vector3d stj_direction(StjReading reading, double deg_xz, double deg_xy) {
-  const double xz = deg_xz * kDegree;  // the y component's angle
-  const double xy = deg_xy * kDegree;  // the z component's angle
+  const double xz = deg_xz * kRadiansPerDegree;  // the y component's angle
+  const double xy = deg_xy * kRadiansPerDegree;  // the z component's angle
   switch (reading) {
     case StjReading::literal: {
       // Angle with a plane = asin of the component along its normal.
