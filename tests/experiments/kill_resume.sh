@@ -24,7 +24,10 @@ for attempt in 1 2 3 4; do
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   # A kill that left a partial run: saved units, no manifest; the resume must reuse them.
-  saved=$(find "$out/.units" -name 'unit-*.bin' 2>/dev/null | wc -l)
+  # (No .units yet, or already cleaned up by a run that finished first: zero saved units. find
+  # fails on a missing directory, which under pipefail would end the script without a word.)
+  saved=0
+  [ ! -d "$out/.units" ] || saved=$(find "$out/.units" -name 'unit-*.bin' | wc -l)
   if [ ! -f "$out/manifest.json" ] && [ "$saved" -gt 0 ]; then
     partial=$((partial + 1))
     # Resuming with another seed or method list refuses the units (exit 2, says what differs).
