@@ -9,6 +9,9 @@
 //   identify/ankle                    identify_two_axes on the simulated ankle protocol
 //                                     (66 + 41 points, σ = 0.04 mm, svd + geometric3d)
 //   mc/fitter-comparison/threads:<T>  Monte Carlo runner throughput (fits/s), 1, 2 and all threads
+//   trial/<experiment>                one trial of every cell of fitter-comparison,
+//   noise-arc-sweep,
+//                                     identification-simulated, axis-methods (trials/CPU-second)
 //   call/{direct,descriptor}/20       Kasa on 20 points called directly and through its registry
 //                                     descriptor (a std::function): the cost of a callable `fit`
 //
@@ -46,6 +49,7 @@
 #include "arcid/core/lines.hpp"
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/runner.hpp"
+#include "arcid/experiments/study_trials.hpp"
 #include "arcid/experiments/version.hpp"
 #include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/moments.hpp"
@@ -318,6 +322,67 @@ void register_mc(std::span<const Circle2Method> methods) {
   }
 }
 
+// The per-trial cost of each Monte Carlo experiment at its default size, through the very
+// functions its runner calls per trial (arcid/experiments/study_trials.hpp): drawing the data,
+// the KCR bound where the study computes one, every method's fit and the measurement. One
+// iteration is one trial of every cell (trial index = iteration), so the mix of cells is the
+// experiment's; trials_per_second is per CPU-second of the benchmark thread.
+void set_trial_counters(benchmark::State& state, std::size_t cells, std::size_t methods) {
+  const auto per_iteration = static_cast<double>(cells);
+  state.counters["trials_per_second"] =
+      benchmark::Counter(per_iteration, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["trials_per_iteration"] = per_iteration;
+  state.counters["methods"] = static_cast<double>(methods);
+}
+
+void register_trials(const MethodSet& methods) {
+  for (const char* name : {"fitter-comparison", "noise-arc-sweep"}) {
+    benchmark::RegisterBenchmark((std::string("trial/") + name).c_str(),
+                                 [name, &methods](benchmark::State& state) {
+                                   const std::vector<exp::Circle2Cell> cells =
+                                       exp::circle2_cells(name, false);
+                                   std::vector<exp::TrialRecord> out(methods.circle2.size());
+                                   std::int64_t trial = 0;
+                                   for (auto _ : state) {
+                                     for (const exp::Circle2Cell& cell : cells) {
+                                       exp::run_circle2_trial(cell, methods, 2026, trial, out);
+                                     }
+                                     benchmark::DoNotOptimize(out.data());
+                                     ++trial;
+                                   }
+                                   set_trial_counters(state, cells.size(), out.size());
+                                 })
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("trial/identification-simulated", [&methods](
+                                                                     benchmark::State& state) {
+    const std::vector<exp::AnkleCell> cells = exp::ankle_cells("identification-simulated");
+    const exp::IdentificationTrials pipelines(methods);
+    std::vector<exp::TrialRecord> out(pipelines.labels().size());
+    std::int64_t trial = 0;
+    for (auto _ : state) {
+      for (const exp::AnkleCell& cell : cells) pipelines.run(cell, 2026, trial, out);
+      benchmark::DoNotOptimize(out.data());
+      ++trial;
+    }
+    set_trial_counters(state, cells.size(), out.size());
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("trial/axis-methods", [](benchmark::State& state) {
+    const std::vector<exp::AxisMethodsCell> cells = exp::axis_methods_cells(false);
+    const std::vector<exp::AxisContender> contenders = exp::axis_contenders();
+    std::vector<exp::TrialRecord> out(contenders.size());
+    std::int64_t trial = 0;
+    for (auto _ : state) {
+      for (const exp::AxisMethodsCell& cell : cells) {
+        exp::run_axis_methods_trial(cell, contenders, 2026, trial, out);
+      }
+      benchmark::DoNotOptimize(out.data());
+      ++trial;
+    }
+    set_trial_counters(state, cells.size(), out.size());
+  })->Unit(benchmark::kMillisecond);
+}
+
 // Median iterations of every geometric fitter on the 60° arc (σ = 0.06, default Hyper start)
 // over seeded trials: the convergence goal is a statistic over inputs, not one input, so
 // it is computed here rather than read off the single-input benchmark counters.
@@ -401,6 +466,10 @@ class CollectingReporter : public benchmark::ConsoleReporter {
                            : r.time_unit == benchmark::kMicrosecond ? 1e3
                            : r.time_unit == benchmark::kMillisecond ? 1e6
                                                                     : 1e9;
+      if (const auto it = r.counters.find("trials_per_iteration"); it != r.counters.end()) {
+        trials_[name] = r.GetAdjustedCPUTime() * to_ns / it->second.value;
+        continue;
+      }
       if (const auto it = r.counters.find("fits_per_second"); it != r.counters.end()) {
         const double fits = r.counters.at("fits_per_iteration").value;
         mc_[name] = {it->second.value, fits / (r.GetAdjustedCPUTime() * to_ns * 1e-9)};
@@ -412,8 +481,11 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   }
   [[nodiscard]] const std::map<std::string, double>& ns() const { return ns_; }
   [[nodiscard]] const std::map<std::string, McRate>& mc() const { return mc_; }
+  // CPU ns per trial of each experiment's trial/<experiment> row.
+  [[nodiscard]] const std::map<std::string, double>& trials() const { return trials_; }
 
  private:
+  std::map<std::string, double> trials_;
   std::map<std::string, double> ns_;
   std::map<std::string, McRate> mc_;  // "mc/fitter-comparison/threads:1" sorts first
 };
@@ -440,6 +512,7 @@ std::vector<SummaryRow> summary_rows(const std::map<std::string, double>& ns) {
 }
 
 std::string markdown(const std::vector<SummaryRow>& rows, const std::map<std::string, McRate>& mc,
+                     const std::map<std::string, double>& trials,
                      const std::vector<IterationRow>& iterations,
                      const std::vector<RouteRow>& routes) {
   std::string out =
@@ -464,6 +537,15 @@ std::string markdown(const std::vector<SummaryRow>& rows, const std::map<std::st
       std::snprintf(line, sizeof line, "| %s | %.0f | %.2f | %.0f | %.2f |\n", name.c_str(),
                     r.fits_per_second, r.fits_per_second / one.fits_per_second,
                     r.fits_per_cpu_second, r.fits_per_cpu_second / one.fits_per_cpu_second);
+      out += line;
+    }
+  }
+  if (!trials.empty()) {
+    out +=
+        "\n| experiment trial (default size, every method) | CPU ms per trial | trials per "
+        "CPU-second |\n|---|---|---|\n";
+    for (const auto& [name, ns] : trials) {
+      std::snprintf(line, sizeof line, "| %s | %.3f | %.1f |\n", name.c_str(), ns * 1e-6, 1e9 / ns);
       out += line;
     }
   }
@@ -526,9 +608,9 @@ void write_report_dir(const std::filesystem::path& dir, const std::vector<Summar
                                           {"cxx_flags", kCxxFlags}};
   exp::write_manifest(
       dir,
-      exp::ManifestHeader{
-          "benchmarks", "new: speed of every fitter against the one-pass moments kernel",
-          2026, 1, 1},
+      exp::ManifestHeader{"benchmarks",
+                          "new: speed of every fitter against the one-pass moments kernel", 2026, 1,
+                          1},
       details, {"summary.csv", "mc.csv", "iterations.csv"}, wall_s);
 }
 
@@ -569,12 +651,13 @@ int run_benchmarks(int argc, char** argv, const MethodSet& methods) {
   register_circle3(circle3);
   register_identify();
   register_mc(methods.circle2);
+  register_trials(methods);
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const std::vector<SummaryRow> rows = summary_rows(reporter.ns());
   const std::vector<IterationRow> iterations = geometric_iterations(methods.circle2);
   const std::string table =
-      markdown(rows, reporter.mc(), iterations, moment_routes(methods.circle2));
+      markdown(rows, reporter.mc(), reporter.trials(), iterations, moment_routes(methods.circle2));
   std::fputs(table.c_str(), stdout);
   if (!summary_path.empty()) write_file_atomic(summary_path, table);
   if (!report_dir.empty()) {

@@ -5,6 +5,7 @@
 
 #include "arcid/experiments/kcr.hpp"
 #include "arcid/experiments/output.hpp"
+#include "arcid/experiments/study_trials.hpp"
 
 namespace arcid::exp {
 namespace {
@@ -72,6 +73,15 @@ std::string kcr_csv(const std::vector<Circle2Cell>& cells, std::uint64_t seed) {
 
 }  // namespace
 
+void run_circle2_trial(const Circle2Cell& cell, const MethodSet& methods, std::uint64_t seed,
+                       std::int64_t trial, std::span<TrialRecord> out) {
+  const gen::Arc2Trial t = draw_circle2_trial(cell, seed, trial);
+  const Eigen::Matrix3d kcr = kcr_circle2(t.truth, t.true_points, cell.scenario.sigma);
+  for (std::size_t m = 0; m < out.size(); ++m) {
+    measure(methods.circle2[m].fit(t.points), t, kcr, out[m]);
+  }
+}
+
 void run_circle2_study(const std::string& experiment, const std::string& reproduces,
                        const std::vector<Circle2Cell>& cells, const RunConfig& cfg,
                        const MethodSet& methods, std::int64_t trials,
@@ -86,12 +96,7 @@ void run_circle2_study(const std::string& experiment, const std::string& reprodu
   for (const auto& m : methods.circle2) study.methods.emplace_back(m.name);
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-        const Circle2Cell& cell = cells[static_cast<std::size_t>(s)];
-        const gen::Arc2Trial t = draw_circle2_trial(cell, cfg.seed, trial);
-        const Eigen::Matrix3d kcr = kcr_circle2(t.truth, t.true_points, cell.scenario.sigma);
-        for (std::size_t m = 0; m < out.size(); ++m) {
-          measure(methods.circle2[m].fit(t.points), t, kcr, out[m]);
-        }
+        run_circle2_trial(cells[static_cast<std::size_t>(s)], methods, cfg.seed, trial, out);
       });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,7 @@
 #include "arcid/experiments/axis_methods.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/stats.hpp"
+#include "arcid/experiments/study_trials.hpp"
 #include "experiments_list.hpp"
 
 namespace arcid::exp {
@@ -272,6 +273,17 @@ std::string timing_csv(const AxisMethodsCell& cell, const std::vector<AxisConten
   return t.text();
 }
 
+}  // namespace
+
+void run_axis_methods_trial(const AxisMethodsCell& cell, std::span<const AxisContender> contenders,
+                            std::uint64_t seed, std::int64_t trial, std::span<TrialRecord> out) {
+  const AxisMethodsTrial d = make_axis_methods_trial(cell, seed, trial);
+  for (std::size_t m = 0; m < out.size(); ++m)
+    identify_axes(contenders[m], d, cell.proximal, out[m]);
+}
+
+namespace {
+
 void run_axis_methods(const RunConfig& cfg, const MethodSet&, const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
   const Experiment& self = *find_experiment("axis-methods");
@@ -302,12 +314,8 @@ void run_axis_methods(const RunConfig& cfg, const MethodSet&, const std::filesys
        "the motion's first pose) from the estimated axis, mm; a, α: D-H row UAJ → STJ"}};
   const auto records = run_trials(study, trials_for(self, cfg), cfg,
                                   [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-                                    const AxisMethodsCell& cell = grid[static_cast<std::size_t>(s)];
-                                    const AxisMethodsTrial d =
-                                        make_axis_methods_trial(cell, cfg.seed, trial);
-                                    for (std::size_t m = 0; m < out.size(); ++m) {
-                                      identify_axes(methods[m], d, cell.proximal, out[m]);
-                                    }
+                                    run_axis_methods_trial(grid[static_cast<std::size_t>(s)],
+                                                           methods, cfg.seed, trial, out);
                                   });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -325,9 +333,7 @@ Experiment axis_methods_experiment() {
           "soft-tissue artefact, pose count",
           // two-axis dominates the cost (0.1-4 s per identification on noisy data: its Ceres
           // iterations often reach their cap), so the default is small; --trials for more
-          30,
-          2,
-          &run_axis_methods};
+          30, 2, &run_axis_methods};
 }
 
 }  // namespace arcid::exp

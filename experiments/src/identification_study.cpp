@@ -6,6 +6,7 @@
 
 #include "arcid/core/units.hpp"
 #include "arcid/experiments/kcr.hpp"
+#include "arcid/experiments/study_trials.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcid/fitters/two_axis_identification.hpp"
 
@@ -19,9 +20,11 @@ struct Pipeline {
   const Circle3Method* circle;
 };
 
+}  // namespace
+
 // The pipelines of one study. It owns its 3D circle methods, which point into the study's
 // MethodSet::circle2; `list` points into `circle3`, so the object is not copied or moved.
-struct Pipelines {
+struct IdentificationTrials::Pipelines {
   std::vector<Circle3Method> circle3;
   std::vector<Pipeline> list;
 
@@ -48,6 +51,8 @@ struct Pipelines {
   Pipelines& operator=(const Pipelines&) = delete;
 };
 
+namespace {
+
 // Extra metrics, in this order (see the study's extra_metrics).
 enum Extra { uaj_angle, uaj_distance, a_error, uaj_stj_angle_error, n_extra };
 
@@ -69,6 +74,28 @@ void measure(const TwoAxisIdentification& id, const gen::AnkleTrial& t, double s
 }
 
 }  // namespace
+
+IdentificationTrials::IdentificationTrials(const MethodSet& methods)
+    : pipelines_(std::make_unique<const Pipelines>(methods)) {}
+
+IdentificationTrials::~IdentificationTrials() = default;
+
+std::vector<std::string> IdentificationTrials::labels() const {
+  std::vector<std::string> out;
+  for (const Pipeline& p : pipelines_->list) out.push_back(p.label);
+  return out;
+}
+
+void IdentificationTrials::run(const AnkleCell& cell, std::uint64_t seed, std::int64_t trial,
+                               std::span<TrialRecord> out) const {
+  const gen::AnkleTrial t = draw_ankle_trial(cell, seed, trial);
+  for (std::size_t m = 0; m < out.size(); ++m) {
+    TwoAxisOptions options;
+    options.plane = pipelines_->list[m].plane;
+    options.circle = pipelines_->list[m].circle;
+    measure(identify_two_axes(t.dp.points, t.ie.points, options), t, cell.sigma, out[m]);
+  }
+}
 
 std::vector<AnkleCell> identification_cells(const gen::AnkleProtocolSpec& protocol) {
   std::vector<AnkleCell> cells;
@@ -102,8 +129,7 @@ void run_identification_study(const std::string& experiment, const std::string& 
                               const MethodSet& methods, std::int64_t trials,
                               const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
-  const Pipelines pipelines(methods);
-  const std::vector<Pipeline>& chain = pipelines.list;
+  const IdentificationTrials pipelines(methods);
   Study study;
   study.experiment = experiment;
   study.reproduces = reproduces;
@@ -116,7 +142,7 @@ void run_identification_study(const std::string& experiment, const std::string& 
     study.scenarios.push_back(c.scenario);
     sigmas.push_back(c.sigma);
   }
-  for (const auto& p : chain) study.methods.push_back(p.label);
+  study.methods = pipelines.labels();
   study.options = {
       {"model", "Dul & Johnson-derived ankle model (docs/kinematics.md §1.2-1.4), right foot"},
       {"marker", "P8 = P_f + (0, -140, 0) mm in foot coordinates [ASSUMP]"},
@@ -132,14 +158,7 @@ void run_identification_study(const std::string& experiment, const std::string& 
        "a_error = |common normal length − model a|; q has 6 dof (circle in space)"}};
   const auto records =
       run_trials(study, trials, cfg, [&](int s, std::int64_t trial, std::span<TrialRecord> out) {
-        const AnkleCell& cell = cells[static_cast<std::size_t>(s)];
-        const gen::AnkleTrial t = draw_ankle_trial(cell, cfg.seed, trial);
-        for (std::size_t m = 0; m < out.size(); ++m) {
-          TwoAxisOptions options;
-          options.plane = chain[m].plane;
-          options.circle = chain[m].circle;
-          measure(identify_two_axes(t.dp.points, t.ie.points, options), t, cell.sigma, out[m]);
-        }
+        pipelines.run(cells[static_cast<std::size_t>(s)], cfg.seed, trial, out);
       });
   write_study(study, records, trials, cfg, dir,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
