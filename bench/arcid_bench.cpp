@@ -79,9 +79,13 @@ constexpr int kMaxIterativeSize = 10000;
 // Default --benchmark_min_time (seconds) unless the caller gives one: 300+ benchmarks at the
 // library default of 0.5 s would take well over the 5-minute budget of the default run.
 constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
-// The summary message of an algebraic fit that took the one-pass moment route (hyper, pratt,
-// taubin, kasa); any other message means the conditioning test sent it to the accurate path.
-constexpr std::string_view kMomentRouteMessage = "closed form (one-pass moments)";
+// The summary messages of an algebraic fit that took its one-pass route (the moment route of
+// hyper, pratt, taubin, kasa, thomas; Riemann's one-pass sphere scatter); any other message means
+// the conditioning test sent it to the accurate path.
+bool took_one_pass_route(std::string_view message) {
+  return message == "closed form (one-pass moments)" ||
+         message == "closed form (sphere plane, one pass)";
+}
 
 // The scenario's arc with N points; trial t of the seed's stream (the benchmarks use trial 0 of
 // seed 2026, the summary's statistics other seeds).
@@ -132,7 +136,7 @@ void register_circle2(std::span<const Circle2Method> methods) {
           }
           state.counters["center_error"] = (fit.circle.center - input.truth.center).norm();
           state.counters["iterations"] = fit.summary.iterations;
-          state.counters["moment_route"] = fit.summary.message == kMomentRouteMessage;
+          state.counters["moment_route"] = took_one_pass_route(fit.summary.message);
           state.SetItemsProcessed(state.iterations() * n);
         });
       }
@@ -437,7 +441,7 @@ std::vector<RouteRow> moment_routes(std::span<const Circle2Method> methods) {
         RouteRow row{std::string(m.name), s.name, n, trials, 0};
         for (int t = 0; t < trials; ++t) {
           const gen::Arc2Trial input = make_input(s, n, 11, static_cast<std::uint64_t>(t));
-          row.moment_route += m.fit(input.points).summary.message == kMomentRouteMessage;
+          row.moment_route += took_one_pass_route(m.fit(input.points).summary.message);
         }
         rows.push_back(row);
       }

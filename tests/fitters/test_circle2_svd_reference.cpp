@@ -92,19 +92,23 @@ Circle2 reference_taubin(const Eigen::Matrix2Xd& p) {
   return denormalize(from_algebraic(Eigen::Vector4d(A, w[1], w[2], -Mz * A)), norm);
 }
 
-// Lillekjendlie's plane through the stored sphere points (default options: ⟨z⟩ = ¼, unweighted).
-Circle2 reference_riemann(const Eigen::Matrix2Xd& p) {
+// Lillekjendlie's plane through the stored sphere points (⟨z⟩ = ¼; SWFL weights (1 + z)² when
+// `weighted`): the weighted centroid, then the eigenvectors of the weighted scatter about it.
+Circle2 reference_riemann(const Eigen::Matrix2Xd& p, bool weighted = false) {
   const Normalization2 norm = compute_normalization<2>(p);
   const double k = 0.5;
   const Eigen::Matrix2Xd q = norm.apply(p) * k;
   Eigen::Matrix3Xd sphere(3, q.cols());
+  Eigen::VectorXd w(q.cols());
   for (Eigen::Index i = 0; i < q.cols(); ++i) {
     const double z = q.col(i).squaredNorm();
     sphere.col(i) = Eigen::Vector3d(q(0, i), q(1, i), z) / (1.0 + z);
+    w[i] = weighted ? (1.0 + z) * (1.0 + z) : 1.0;
   }
-  const Eigen::Vector3d mean = sphere.rowwise().mean();
+  const Eigen::Vector3d mean = sphere * w / w.sum();
   const Eigen::Matrix3Xd centred = sphere.colwise() - mean;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred * centred.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred * w.asDiagonal() *
+                                                           centred.transpose());
   const Eigen::Vector3d normal = eig.eigenvectors().col(0);
   const double c = -normal.dot(mean);
   const Circle2 scaled = from_algebraic(Eigen::Vector4d(normal[2] + c, normal[0], normal[1], c));
@@ -176,6 +180,7 @@ TEST(Circle2SvdReference, StreamedRFactorAgreesWithFullMatrixSvd) {
 
 // The summary messages of the two routes.
 constexpr std::string_view kMomentRoute = "closed form (one-pass moments)";
+constexpr std::string_view kRiemannOnePass = "closed form (sphere plane, one pass)";
 bool took_svd_route(const Circle2Fit& fit) {
   return fit.summary.message == "closed form (SVD)" || fit.summary.message == "exact fit (SVD)";
 }
@@ -194,12 +199,13 @@ Circle2 reference_kasa(const Eigen::Matrix2Xd& p) {
 }
 
 // Well-posed arcs (span ≥ 60°, σ ≤ 0.1 R, offsets up to 10³ R, points in order): the moment
-// route runs for every method and agrees with the full-matrix SVD to 1e-12 R.
+// route runs for every method and agrees with the full-matrix SVD to 1e-12 R; Riemann (plain and
+// weighted) takes its one-pass scatter and agrees with the stored sphere points' eigenvectors.
 TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
   const std::uint64_t seed = test::seed_for("Circle2SvdReference.MomentRoute");
   boost::random::mt19937_64 engine(seed);
   const int sizes[] = {8, 20, 66, 100, 1000, 10000};
-  int moment_route = 0, fits = 0;
+  int moment_route = 0, fits = 0, riemann_one_pass = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const RandomArc arc = random_arc(engine, sizes[trial % std::size(sizes)], 60.0, -3.0, 2.0,
                                      seed + static_cast<std::uint64_t>(trial));
@@ -217,8 +223,14 @@ TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
       moment_route += fits_by_method[k].summary.message == kMomentRoute;
       ++fits;
     }
+    for (const bool weighted : {false, true}) {
+      const Circle2Fit riemann = fit_circle_riemann(points, {.weighted = weighted});
+      EXPECT_TRUE(agrees(riemann, reference_riemann(points, weighted), radius));
+      riemann_one_pass += riemann.summary.message == kRiemannOnePass;
+    }
   }
   EXPECT_EQ(moment_route, fits);
+  EXPECT_EQ(riemann_one_pass, 120);
 }
 
 // Hard cases leave the moment route: short flat arcs, near-exact data on a short arc, and a
@@ -253,6 +265,11 @@ TEST(Circle2SvdReference, HardCasesTakeTheAccurateRoute) {
     EXPECT_TRUE(agrees(pratt, reference_constrained<Jacobi>(c.points, Constraint::pratt), 1.0));
     EXPECT_TRUE(agrees(taubin, reference_taubin<Jacobi>(c.points), 1.0));
   }
+  // Riemann's one-pass scatter is about the middle point's sphere image: with that point far
+  // from the cluster it runs the two-pass scatter, and agrees with the stored-point reference.
+  const Circle2Fit riemann = fit_circle_riemann(far_origin);
+  EXPECT_EQ(riemann.summary.message, "closed form (sphere plane)");
+  EXPECT_TRUE(agrees(riemann, reference_riemann(far_origin), 1.0));
 }
 
 // Inputs the one-pass route cannot judge reach the full prologue, which reports them exactly.

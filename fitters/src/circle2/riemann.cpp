@@ -7,6 +7,16 @@
 #include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid {
+namespace {
+
+// The one-pass scatter about x_o has a rounding error ~ε·(spread + ‖shift‖²)·Σw against the
+// two-pass scatter's ~ε·spread·Σw: accepting ‖shift‖² ≤ 4·spread keeps it within 5× the accurate
+// path's rounding. An ordered arc's middle point is within one rms spread of the mean
+// (‖shift‖²/spread ≤ 1 up to noise; docs/benchmarks.md).
+constexpr double kMaxShiftToSpread = 4.0;
+constexpr const char* kOnePassMessage = "closed form (sphere plane, one pass)";
+
+}  // namespace
 
 Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options) {
   return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
@@ -26,24 +36,44 @@ Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& optio
       weight = options.weighted ? (1.0 + z) * (1.0 + z) : 1.0;
       return Eigen::Vector3d(Eigen::Vector3d(u, v, z) / (1.0 + z));
     };
-    // Two passes (centroid, then scatter about it) rather than raw second moments: the sphere
-    // points sit ~½ from the origin, and the plane's normal is set by their small spread. The
-    // sphere points are recomputed in the second pass instead of stored, so the fit allocates
-    // nothing that grows with n.
+    // One pass accumulating the weighted sums about the middle point's sphere image x_o: the
+    // sphere points sit ~½ from the origin and the plane's normal is set by their small spread,
+    // so raw second moments would cancel; about x_o they cancel only by the shift of the mean
+    // from x_o. When that shift is more than kMaxShiftToSpread times the rms spread (a point
+    // order that puts x_o far from the others), the scatter is computed again in two passes
+    // (centroid, then scatter about it). The sphere points are recomputed, not stored, so the
+    // fit allocates nothing that grows with n.
+    double w_o = 0.0;
+    const Eigen::Vector3d x_o = sphere_point(n / 2, w_o);
     double wsum = 0.0;
-    Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double w = 0.0;
-      const Eigen::Vector3d x = sphere_point(i, w);
-      wsum += w;
-      weighted_sum += w * x;
-    }
-    const Eigen::Vector3d mean = weighted_sum / wsum;
+    Eigen::Vector3d shifted_sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     for (Eigen::Index i = 0; i < n; ++i) {
       double w = 0.0;
-      const Eigen::Vector3d d = sphere_point(i, w) - mean;
+      const Eigen::Vector3d d = sphere_point(i, w) - x_o;
+      wsum += w;
+      shifted_sum += w * d;
       scatter.selfadjointView<Eigen::Lower>().rankUpdate(d, w);  // the solver reads the lower part
+    }
+    const Eigen::Vector3d shift = shifted_sum / wsum;
+    scatter.selfadjointView<Eigen::Lower>().rankUpdate(shift, -wsum);
+    Eigen::Vector3d mean = x_o + shift;
+    const double spread = scatter.diagonal().sum() / wsum;  // mean squared distance from the mean
+    const bool one_pass = shift.squaredNorm() <= kMaxShiftToSpread * spread;
+    if (!one_pass) {
+      Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double w = 0.0;
+        const Eigen::Vector3d x = sphere_point(i, w);
+        weighted_sum += w * x;
+      }
+      mean = weighted_sum / wsum;
+      scatter.setZero();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double w = 0.0;
+        const Eigen::Vector3d d = sphere_point(i, w) - mean;
+        scatter.selfadjointView<Eigen::Lower>().rankUpdate(d, w);
+      }
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
     if (eig.info() != Eigen::Success) {
@@ -58,8 +88,8 @@ Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& optio
     const Circle2 scaled = detail::circle_from_algebraic(coeffs);
     fit.circle = {scaled.center / k, scaled.radius / k};
     // Weighted mean squared distance of the sphere points from the plane.
-    fit.summary =
-        fit_success("closed form (sphere plane)", 0, std::max(0.0, eig.eigenvalues()[0]) / wsum);
+    fit.summary = fit_success(one_pass ? kOnePassMessage : "closed form (sphere plane)", 0,
+                              std::max(0.0, eig.eigenvalues()[0]) / wsum);
     return fit;
   });
 }
