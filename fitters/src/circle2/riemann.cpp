@@ -45,35 +45,48 @@ Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& optio
     // fit allocates nothing that grows with n.
     double w_o = 0.0;
     const Eigen::Vector3d x_o = sphere_point(n / 2, w_o);
+    // Six scalar sums for the lower triangle: Eigen's rankUpdate on a 3×3 costs ~7× the rest of
+    // the pass.
+    const auto accumulate = [&](const Eigen::Vector3d& about, Eigen::Matrix3d& scatter,
+                                Eigen::Vector3d& sum, double& wsum) {
+      double s0 = 0, s1 = 0, s2 = 0, s00 = 0, s10 = 0, s11 = 0, s20 = 0, s21 = 0, s22 = 0, ws = 0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double w = 0.0;
+        const Eigen::Vector3d d = sphere_point(i, w) - about;
+        const double w0 = w * d[0], w1 = w * d[1], w2 = w * d[2];
+        ws += w;
+        s0 += w0;
+        s1 += w1;
+        s2 += w2;
+        s00 += w0 * d[0];
+        s10 += w1 * d[0];
+        s11 += w1 * d[1];
+        s20 += w2 * d[0];
+        s21 += w2 * d[1];
+        s22 += w2 * d[2];
+      }
+      scatter << s00, s10, s20, s10, s11, s21, s20, s21, s22;
+      sum = Eigen::Vector3d(s0, s1, s2);
+      wsum = ws;
+    };
     double wsum = 0.0;
-    Eigen::Vector3d shifted_sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double w = 0.0;
-      const Eigen::Vector3d d = sphere_point(i, w) - x_o;
-      wsum += w;
-      shifted_sum += w * d;
-      scatter.selfadjointView<Eigen::Lower>().rankUpdate(d, w);  // the solver reads the lower part
-    }
+    Eigen::Vector3d shifted_sum;
+    Eigen::Matrix3d scatter;
+    accumulate(x_o, scatter, shifted_sum, wsum);
     const Eigen::Vector3d shift = shifted_sum / wsum;
-    scatter.selfadjointView<Eigen::Lower>().rankUpdate(shift, -wsum);
+    scatter -= wsum * shift * shift.transpose();
     Eigen::Vector3d mean = x_o + shift;
-    const double spread = scatter.diagonal().sum() / wsum;  // mean squared distance from the mean
+    const double spread = scatter.trace() / wsum;  // mean squared distance from the mean
     const bool one_pass = shift.squaredNorm() <= kMaxShiftToSpread * spread;
     if (!one_pass) {
-      Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        double w = 0.0;
-        const Eigen::Vector3d x = sphere_point(i, w);
-        weighted_sum += w * x;
-      }
+      // The two-pass scatter: the centroid, then the sums about it (whose first moments vanish
+      // to rounding).
+      Eigen::Vector3d weighted_sum;
+      Eigen::Matrix3d unused;
+      accumulate(Eigen::Vector3d::Zero(), unused, weighted_sum, wsum);
       mean = weighted_sum / wsum;
-      scatter.setZero();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        double w = 0.0;
-        const Eigen::Vector3d d = sphere_point(i, w) - mean;
-        scatter.selfadjointView<Eigen::Lower>().rankUpdate(d, w);
-      }
+      Eigen::Vector3d residual_sum;
+      accumulate(mean, scatter, residual_sum, wsum);
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
     if (eig.info() != Eigen::Success) {
