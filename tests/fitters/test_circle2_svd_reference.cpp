@@ -19,6 +19,7 @@
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
+#include "arcid/fitters/circle2/karimaki.hpp"
 #include "arcid/fitters/circle2/kasa.hpp"
 #include "arcid/fitters/circle2/pratt.hpp"
 #include "arcid/fitters/circle2/riemann.hpp"
@@ -115,6 +116,33 @@ Circle2 reference_riemann(const Eigen::Matrix2Xd& p, bool weighted = false) {
   return denormalize({scaled.center / k, scaled.radius / k}, norm);
 }
 
+// Karimäki's uncorrected closed form (CIRCLF) from the stored normalized points, moments about
+// the point n/3 as the fit takes them: the circle minimising χ̃² of ε = ½ρr² − (1 + ρd)(x sin φ −
+// y cos φ) + ½ρd² + d.
+Circle2 reference_karimaki(const Eigen::Matrix2Xd& p) {
+  const Normalization2 norm = compute_normalization<2>(p);
+  const Eigen::Matrix2Xd q = norm.apply(p);
+  const Eigen::Index n = q.cols();
+  const Eigen::Vector2d o = q.col(n / 3);
+  const Eigen::Matrix2Xd d = q.colwise() - o;
+  const Eigen::RowVectorXd r = d.colwise().squaredNorm();
+  const double mx = d.row(0).mean(), my = d.row(1).mean(), mr = r.mean();
+  const auto cov = [&](const Eigen::RowVectorXd& a, double ma, const Eigen::RowVectorXd& b,
+                       double mb) { return a.dot(b) / static_cast<double>(n) - ma * mb; };
+  const Eigen::RowVectorXd x = d.row(0), y = d.row(1);
+  const double Cxx = cov(x, mx, x, mx), Cxy = cov(x, mx, y, my), Cyy = cov(y, my, y, my);
+  const double Cxr = cov(x, mx, r, mr), Cyr = cov(y, my, r, mr), Crr = cov(r, mr, r, mr);
+  const double phi =
+      0.5 * std::atan2(2.0 * (Cxy * Crr - Cxr * Cyr), Crr * (Cxx - Cyy) - Cxr * Cxr + Cyr * Cyr);
+  const double s = std::sin(phi), c = std::cos(phi);
+  const double kappa = (s * Cxr - c * Cyr) / Crr;
+  const double delta = -kappa * mr + s * mx - c * my;
+  const double root = std::sqrt(1.0 - 4.0 * delta * kappa);
+  const double rho = 2.0 * kappa / root, dist = 2.0 * delta / (1.0 + root);
+  const Circle2 normalized{o + (dist + 1.0 / rho) * Eigen::Vector2d(s, -c), 1.0 / std::abs(rho)};
+  return denormalize(normalized, norm);
+}
+
 ::testing::AssertionResult agrees(const Circle2Fit& fit, const Circle2& reference, double radius) {
   if (!fit.summary.ok()) return ::testing::AssertionFailure() << "fit failed";
   const double dc = (fit.circle.center - reference.center).norm() / radius;
@@ -200,12 +228,13 @@ Circle2 reference_kasa(const Eigen::Matrix2Xd& p) {
 
 // Well-posed arcs (span ≥ 60°, σ ≤ 0.1 R, offsets up to 10³ R, points in order): the moment
 // route runs for every method and agrees with the full-matrix SVD to 1e-12 R; Riemann (plain and
-// weighted) takes its one-pass scatter and agrees with the stored sphere points' eigenvectors.
+// weighted) takes its one-pass scatter and agrees with the stored sphere points' eigenvectors;
+// Karimäki takes its one-pass moments and agrees with CIRCLF's formulas on the stored points.
 TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
   const std::uint64_t seed = test::seed_for("Circle2SvdReference.MomentRoute");
   boost::random::mt19937_64 engine(seed);
   const int sizes[] = {8, 20, 66, 100, 1000, 10000};
-  int moment_route = 0, fits = 0, riemann_one_pass = 0;
+  int moment_route = 0, fits = 0, riemann_one_pass = 0, karimaki_one_pass = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const RandomArc arc = random_arc(engine, sizes[trial % std::size(sizes)], 60.0, -3.0, 2.0,
                                      seed + static_cast<std::uint64_t>(trial));
@@ -223,6 +252,11 @@ TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
       moment_route += fits_by_method[k].summary.message == kMomentRoute;
       ++fits;
     }
+    const Circle2Fit karimaki = fit_circle_karimaki(points, {.correction = false});
+    EXPECT_TRUE(agrees(karimaki, reference_karimaki(points), radius));
+    karimaki_one_pass += karimaki.summary.message == "closed form (uncorrected, one pass)";
+    karimaki_one_pass += fit_circle_karimaki(points).summary.message ==
+                         "closed form + first-order correction (one pass)";
     for (const bool weighted : {false, true}) {
       const Circle2Fit riemann = fit_circle_riemann(points, {.weighted = weighted});
       EXPECT_TRUE(agrees(riemann, reference_riemann(points, weighted), radius));
@@ -231,6 +265,7 @@ TEST(Circle2SvdReference, MomentRouteRunsOnWellPosedArcsAndAgreesWithSvd) {
   }
   EXPECT_EQ(moment_route, fits);
   EXPECT_EQ(riemann_one_pass, 120);
+  EXPECT_EQ(karimaki_one_pass, 120);
 }
 
 // Hard cases leave the moment route: short flat arcs, near-exact data on a short arc, and a

@@ -6,14 +6,11 @@
 
 namespace arcid::detail {
 
-OnePassMoments one_pass_moments(Points2 points, Eigen::Index min_points) {
-  OnePassMoments out;
+PowerSums power_sums_about(Points2 points, Eigen::Index origin) {
+  PowerSums out;
   const Eigen::Index n = points.cols();
-  if (n < std::max<Eigen::Index>(min_points, 1)) return out;
-  // Power sums about a data point, shifted to the centroid afterwards. The middle point of an
-  // ordered arc is near the centroid, so the shift cancels little; any data point is within the
-  // data's diameter, and the cancellation that remains is bounded by `rounding` below.
-  const double ox = points(0, n / 2), oy = points(1, n / 2);
+  const double ox = points(0, origin), oy = points(1, origin);
+  out.origin = Eigen::Vector2d(ox, oy);
   double su = 0, sv = 0, suu = 0, suv = 0, svv = 0, suz = 0, svz = 0, szz = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double du = points(0, i) - ox;
@@ -29,21 +26,46 @@ OnePassMoments one_pass_moments(Points2 points, Eigen::Index min_points) {
     svz += dv * z;
     szz += z * z;
   }
+  const double inv_n = 1.0 / static_cast<double>(n);
+  out.mu = su * inv_n;
+  out.mv = sv * inv_n;
+  out.Euu = suu * inv_n;
+  out.Euv = suv * inv_n;
+  out.Evv = svv * inv_n;
+  out.Euz = suz * inv_n;
+  out.Evz = svz * inv_n;
+  out.Ezz = szz * inv_n;
   // A NaN or infinite coordinate, or overflow, makes z² and so szz non-finite.
   if (!std::isfinite(szz) || !std::isfinite(su) || !std::isfinite(sv)) return out;
-  const double inv_n = 1.0 / static_cast<double>(n);
-  const double mu = su * inv_n, mv = sv * inv_n;
-  const double Euu = suu * inv_n, Euv = suv * inv_n, Evv = svv * inv_n;
-  const double Euz = suz * inv_n, Evz = svz * inv_n, Ezz = szz * inv_n, Ez = Euu + Evv;
-  const double m2 = mu * mu + mv * mv;
-  const double Cuu = Euu - mu * mu, Cuv = Euv - mu * mv, Cvv = Evv - mv * mv;
+  const double Cuu = out.Euu - out.mu * out.mu, Cvv = out.Evv - out.mv * out.mv;
   const double s2 = Cuu + Cvv;  // squared rms radius about the centroid
   constexpr double kSpreadLow = 1e-120, kSpreadHigh = 1e120;  // of s², so s⁴ stays normal
   if (!(s2 >= kSpreadLow && s2 <= kSpreadHigh)) return out;
-  const double s = std::sqrt(s2);
+  out.scale = std::sqrt(s2);
   // max |coordinate| ≤ |origin| + max |d_i| ≤ |origin| + √Σd_i²: a bound, so a fit is never
   // wrongly taken for coincident points; near the limit the full prologue decides.
-  if (points_coincide(s, std::max(std::abs(ox), std::abs(oy)) + std::sqrt(suu + svv))) return out;
+  out.usable =
+      !points_coincide(out.scale, std::max(std::abs(ox), std::abs(oy)) + std::sqrt(suu + svv));
+  return out;
+}
+
+OnePassMoments one_pass_moments(Points2 points, Eigen::Index min_points) {
+  OnePassMoments out;
+  const Eigen::Index n = points.cols();
+  if (n < std::max<Eigen::Index>(min_points, 1)) return out;
+  // Power sums about a data point, shifted to the centroid afterwards. The middle point of an
+  // ordered arc is near the centroid, so the shift cancels little; any data point is within the
+  // data's diameter, and the cancellation that remains is bounded by `rounding` below.
+  const PowerSums sums = power_sums_about(points, n / 2);
+  if (!sums.usable) return out;
+  const double ox = sums.origin.x(), oy = sums.origin.y();
+  const double mu = sums.mu, mv = sums.mv;
+  const double Euu = sums.Euu, Euv = sums.Euv, Evv = sums.Evv;
+  const double Euz = sums.Euz, Evz = sums.Evz, Ezz = sums.Ezz, Ez = Euu + Evv;
+  const double m2 = mu * mu + mv * mv;
+  const double Cuu = Euu - mu * mu, Cuv = Euv - mu * mv, Cvv = Evv - mv * mv;
+  const double s2 = Cuu + Cvv;
+  const double s = sums.scale;
   // With z_c = z − 2(mu·u + mv·v) + m2 the squared distance from the centroid (u, v about the
   // origin point):
   const double Cuz = Euz - mu * (2.0 * Cuu + s2 + m2) - 2.0 * mv * Cuv;

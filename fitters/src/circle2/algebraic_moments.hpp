@@ -32,6 +32,19 @@ inline constexpr AlgebraicConstraint kPrattConstraint{4, 4, 2, true};
 inline constexpr AlgebraicConstraint kHyperConstraint{4, 4, -2, true};
 inline constexpr AlgebraicConstraint kTaubinConstraint{4, 0, 0, true};
 
+// Means of the power sums of d = p − o about the data point o = points.col(origin): E[d_u],
+// E[d_v], E[d_u²], E[d_u d_v], E[d_v²], E[d_u z], E[d_v z], E[z²] with z = ‖d‖², and the rms
+// radius about the centroid (`scale`). `usable` is false for a non-finite sum (NaN/Inf input or
+// overflow), a squared spread outside [1e-120, 1e120] (its square leaves the normal range) or
+// points that may coincide: the full prologue then reports those cases exactly. n ≥ 1.
+struct PowerSums {
+  Eigen::Vector2d origin;
+  double mu = 0, mv = 0, Euu = 0, Euv = 0, Evv = 0, Euz = 0, Evz = 0, Ezz = 0;
+  double scale = 0;
+  bool usable = false;
+};
+PowerSums power_sums_about(Points2 points, Eigen::Index origin);
+
 // Centred, normalized moments from one pass, and the absolute rounding error bound `rounding` of
 // each of them (normalized units). `usable` is false when the one-pass route cannot be trusted
 // before any solve: fewer points than `min_points`, a non-finite sum (NaN/Inf input or overflow),
