@@ -7,13 +7,8 @@
 #include "arcid/fitters/circle2/run_fit.hpp"
 
 namespace arcid::detail {
-namespace {
 
-using Block = Eigen::Matrix<double, kAlgebraicBlockRows, 4>;  // column-major: columns contiguous
-
-// Householder QR of [R; B.topRows(m)] into R (B is overwritten). Only R's row j and B's rows
-// take part in the j-th reflector, since R is already upper triangular.
-void absorb_block(Eigen::Matrix4d& R, Block& B, Eigen::Index m) {
+void absorb_block(Eigen::Matrix4d& R, RowBlock4& B, Eigen::Index m) {
   for (int j = 0; j < 4; ++j) {
     auto x = B.col(j).head(m);
     const double alpha = R(j, j);
@@ -32,8 +27,6 @@ void absorb_block(Eigen::Matrix4d& R, Block& B, Eigen::Index m) {
   }
 }
 
-}  // namespace
-
 AlgebraicRFactor algebraic_r_factor(Points2 points, const Normalization2& normalization,
                                     double z_shift) {
   AlgebraicRFactor f;
@@ -41,7 +34,7 @@ AlgebraicRFactor algebraic_r_factor(Points2 points, const Normalization2& normal
   f.n = points.cols();
   const double inv_scale = 1.0 / normalization.scale;
   double z_sum = 0.0;
-  Block B;
+  RowBlock4 B;
   for (Eigen::Index start = 0; start < f.n; start += kAlgebraicBlockRows) {
     const Eigen::Index m = std::min<Eigen::Index>(kAlgebraicBlockRows, f.n - start);
     for (Eigen::Index r = 0; r < m; ++r) {

@@ -24,6 +24,13 @@ namespace arcid::detail {
 // loop long enough to hide its set-up.
 inline constexpr int kAlgebraicBlockRows = 64;
 
+// A block of rows of an n×4 matrix, column-major (columns contiguous).
+using RowBlock4 = Eigen::Matrix<double, kAlgebraicBlockRows, 4>;
+
+// Householder QR of [R; B.topRows(m)] into the upper triangular R (B is overwritten): adds m
+// rows to the factorization. Only R's row j and B's rows take part in the j-th reflector.
+void absorb_block(Eigen::Matrix4d& R, RowBlock4& B, Eigen::Index m);
+
 // The R factor of Z = [z − z_shift, u, v, 1] for the normalized points (u, v) and z = u² + v².
 struct AlgebraicRFactor {
   Eigen::Matrix4d R;  // upper triangular, ZᵀZ = RᵀR (diagonal signs arbitrary)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../iteration.hpp"
+#include "algebraic_svd.hpp"
 #include "arcid/fitters/circle2/run_fit.hpp"
 #include "geometric.hpp"
 #include "start.hpp"
@@ -13,27 +14,44 @@
 namespace arcid {
 namespace {
 
-// All n residuals r_i − R in one block over θ = (a, b, R), on normalized points.
-class GeometricResiduals final : public ceres::CostFunction {
+// The n residuals r_i − R (on normalized points, θ = (a, b, R)) handed to Ceres compressed to
+// four: with [J r] = Q·T (Householder QR, T upper triangular 4×4, streamed in stack blocks as
+// for the algebraic SVD fits), the residuals ρ = T(:, 3) and Jacobian T(:, 0:2) give Ceres the
+// same cost ‖ρ‖² = ‖r‖², gradient Jᵀr and Gauss–Newton matrix JᵀJ at every θ — everything its
+// trust-region step, its model and its Jacobi scaling use — so the iteration is the n-residual
+// one, while Ceres' per-residual work (validity checks, column scaling, its dense QR of an n×3
+// Jacobian) shrinks to 4 rows. QR rather than normal equations keeps the cost exact to rounding
+// (ρ₄ is the norm of r's part outside J's range, not a difference of sums).
+class CompressedGeometricResiduals final : public ceres::CostFunction {
  public:
-  explicit GeometricResiduals(const Eigen::Matrix2Xd& points) : points_(points) {
-    set_num_residuals(static_cast<int>(points.cols()));
+  explicit CompressedGeometricResiduals(const Eigen::Matrix2Xd& points) : points_(points) {
+    set_num_residuals(4);
     mutable_parameter_block_sizes()->push_back(3);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const double a = parameters[0][0], b = parameters[0][1], R = parameters[0][2];
-    double* J = jacobians != nullptr ? jacobians[0] : nullptr;  // row-major n×3
-    for (Eigen::Index i = 0; i < points_.cols(); ++i) {
-      const double du = points_(0, i) - a, dv = points_(1, i) - b;
-      const double r = std::sqrt(du * du + dv * dv);
-      residuals[i] = r - R;
-      if (J != nullptr) {
+    const Eigen::Index n = points_.cols();
+    Eigen::Matrix4d T = Eigen::Matrix4d::Zero();
+    detail::RowBlock4 B;
+    for (Eigen::Index start = 0; start < n; start += detail::kAlgebraicBlockRows) {
+      const Eigen::Index m = std::min<Eigen::Index>(detail::kAlgebraicBlockRows, n - start);
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const double du = points_(0, start + k) - a, dv = points_(1, start + k) - b;
+        const double r = std::sqrt(du * du + dv * dv);
         // A point at the centre has no direction: the subgradient 0 (as in geometric_pass).
-        J[3 * i + 0] = r > 0.0 ? -du / r : 0.0;
-        J[3 * i + 1] = r > 0.0 ? -dv / r : 0.0;
-        J[3 * i + 2] = -1.0;
+        B(k, 0) = r > 0.0 ? -du / r : 0.0;
+        B(k, 1) = r > 0.0 ? -dv / r : 0.0;
+        B(k, 2) = -1.0;
+        B(k, 3) = r - R;
+      }
+      detail::absorb_block(T, B, m);
+    }
+    for (int i = 0; i < 4; ++i) residuals[i] = T(i, 3);
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 3; ++j) jacobians[0][3 * i + j] = T(i, j);  // row-major 4×3
       }
     }
     return true;
@@ -55,7 +73,7 @@ Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptio
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
-    problem.AddResidualBlock(new GeometricResiduals(q), nullptr, theta);
+    problem.AddResidualBlock(new CompressedGeometricResiduals(q), nullptr, theta);
     problem.SetParameterLowerBound(theta, 2, 0.0);  // R ≤ 0 is never a circle
 
     ceres::Solver::Options solver;
