@@ -80,11 +80,13 @@ constexpr int kMaxIterativeSize = 10000;
 // library default of 0.5 s would take well over the 5-minute budget of the default run.
 constexpr const char* kDefaultMinTime = "--benchmark_min_time=0.1";
 // The summary messages of an algebraic fit that took its one-pass route (the moment route of
-// hyper, pratt, taubin, kasa, thomas; Riemann's one-pass sphere scatter); any other message means
-// the conditioning test sent it to the accurate path.
+// hyper, pratt, taubin, kasa, thomas; Riemann's one-pass sphere scatter; Karimäki's one-pass
+// moments); any other message means the fit ran its accurate path.
 bool took_one_pass_route(std::string_view message) {
   return message == "closed form (one-pass moments)" ||
-         message == "closed form (sphere plane, one pass)";
+         message == "closed form (sphere plane, one pass)" ||
+         message == "closed form + first-order correction (one pass)" ||
+         message == "closed form (uncorrected, one pass)";
 }
 
 // The scenario's arc with N points; trial t of the seed's stream (the benchmarks use trial 0 of
