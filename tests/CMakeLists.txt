@@ -55,6 +55,7 @@ arcid_add_test(test_experiments
           experiments/test_progress.cpp
           experiments/test_identification_study.cpp
           experiments/test_axis_methods.cpp
+          experiments/test_study_trials.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp

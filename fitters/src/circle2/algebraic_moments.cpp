@@ -129,7 +129,15 @@ std::optional<Circle2Fit> fit_from_moments(const CircleMoments& m, double roundi
       const double terms = std::abs(w_of(eta) * q_of(eta)) + std::abs(p_const) + bc2 * eta;
       newton_error = 8.0 * kEps * terms / -slope + 4.0 * kEps * eta;
       if (!std::isfinite(step) || step < -newton_error) break;
-      converged = step <= newton_error;
+      // After this step Newton's error is p''(ζ)·step²/(2|p'(ξ)|) for some ζ, ξ within the step
+      // and the root (Taylor, p convex and falling there); once that is a quarter of the rounding
+      // bound, the step confirming convergence is skipped (one of the 5–6 steps on the 60° arc).
+      // p'' and p' hardly change over so short an interval, so the quarter is a wide margin.
+      const double w_slope = -alpha * Mz - 2.0 * beta * eta, q_slope = 2.0 * eta - Mz;
+      const double curvature =
+          -2.0 * beta * q_of(eta) + 2.0 * w_slope * q_slope + 2.0 * w_of(eta);  // p''(η)
+      converged = step <= newton_error ||
+                  (curvature >= 0.0 && curvature * step * step <= -0.5 * slope * newton_error);
       eta += std::max(step, 0.0);
     }
     if (!converged) return std::nullopt;
