@@ -2,24 +2,16 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "arcid/experiments/experiment.hpp"
+#include "csv_rows.hpp"
 
 namespace arcid::exp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs identification-simulated on two trials with only the named 2D fitters and returns its
 // summary.csv. The method list is a local vector, gone when the call returns.
@@ -32,7 +24,7 @@ std::string run_with(const std::vector<std::string_view>& names, const fs::path&
   cfg.progress = false;
   const Experiment& e = *find_experiment("identification-simulated");
   e.run(cfg, MethodSet{chosen}, dir);
-  return slurp(dir / "summary.csv");
+  return test::read_text_file(dir / "summary.csv");
 }
 
 // Two studies in one process with different method sets: each compares its own methods (the

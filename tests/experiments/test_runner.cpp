@@ -9,23 +9,15 @@
 #include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/runner.hpp"
+#include "csv_rows.hpp"
 
 namespace arcid::exp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A synthetic study: each trial draws from its own stream and does a little floating-point work.
 Study toy_study() {
@@ -187,7 +179,7 @@ TEST(Runner, WritesTheDocumentedFiles) {
   RunConfig cfg;
   cfg.progress = false;
   write_study(study, run_toy(study, 2), 200, cfg, dir, 0.5);
-  const std::string summary = slurp(dir / "summary.csv");
+  const std::string summary = test::read_text_file(dir / "summary.csv");
   const std::string required =
       "scenario,method,n_points,sigma,arc_deg,trials,failures,failure_rate,";
   EXPECT_EQ(summary.rfind(required, 0), 0u) << summary.substr(0, 200);
@@ -196,9 +188,10 @@ TEST(Runner, WritesTheDocumentedFiles) {
     EXPECT_NE(summary.find(col), std::string::npos) << col;
   }
   EXPECT_NE(summary.find("\nb,m2,20,0.2,90,200,29,0.145,"), std::string::npos);  // 29 = ⌈200/7⌉
-  const std::string trials = slurp(dir / "trials.csv");
+  const std::string trials = test::read_text_file(dir / "trials.csv");
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 2 * 200 * 3);
-  EXPECT_NE(slurp(dir / "manifest.json").find("\"experiment\": \"toy\""), std::string::npos);
+  EXPECT_NE(test::read_text_file(dir / "manifest.json").find("\"experiment\": \"toy\""),
+            std::string::npos);
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
   }

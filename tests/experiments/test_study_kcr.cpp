@@ -9,8 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,13 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::csv_number;
 using test::CsvRow;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Under ASan every fit is ~10× slower: fewer trials, wider bands (they scale as 1/√trials).
 #if defined(__SANITIZE_ADDRESS__)
@@ -61,8 +52,8 @@ const SweepRun& sweep() {
     cfg.progress = false;
     cfg.out = dir;
     find_experiment("noise-arc-sweep")->run(cfg, MethodSet{methods}, dir);
-    SweepRun r{test::parse_csv_rows(slurp(dir / "summary.csv")),
-               test::parse_csv_rows(slurp(dir / "trials.csv"))};
+    SweepRun r{test::parse_csv_rows(test::read_text_file(dir / "summary.csv")),
+               test::parse_csv_rows(test::read_text_file(dir / "trials.csv"))};
     fs::remove_all(dir);
     return r;
   }();
@@ -116,8 +107,8 @@ TEST(StudyKcr, FailureFlagsFollowTheStatedRule) {
   for (const CsvRow& t : sweep().trials) {
     const double radius = 1.0 + csv_number(t, "radius_error");
     const bool expected = t.at("status") != "ok" || !std::isfinite(radius) || radius > 10.0;
-    EXPECT_EQ(t.at("failed") == "1", expected) << t.at("scenario") << " " << t.at("method")
-                                               << " trial " << t.at("trial");
+    EXPECT_EQ(t.at("failed") == "1", expected)
+        << t.at("scenario") << " " << t.at("method") << " trial " << t.at("trial");
     ++checked;
     large += radius > 10.0 ? 1 : 0;
   }

@@ -5,26 +5,18 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "arcid/experiments/experiment.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/study_trials.hpp"
+#include "csv_rows.hpp"
 
 namespace arcid::exp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(StudyTrials, ReplayedCircle2TrialIsTheStudysRow) {
   const std::vector<Circle2Method> chosen = {*find_circle2_method("kasa"),
@@ -38,7 +30,7 @@ TEST(StudyTrials, ReplayedCircle2TrialIsTheStudysRow) {
   const fs::path dir =
       fs::temp_directory_path() / ("arcid_study_trials_" + std::to_string(::getpid()));
   find_experiment("fitter-comparison")->run(cfg, methods, dir);
-  const std::string csv = slurp(dir / "trials.csv");
+  const std::string csv = test::read_text_file(dir / "trials.csv");
   const std::vector<Circle2Cell> cells = circle2_cells("fitter-comparison", false);
   ASSERT_FALSE(cells.empty());
   int replayed = 0;
