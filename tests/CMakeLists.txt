@@ -89,6 +89,12 @@ arcid_add_test(test_reports
   SOURCES reports/test_findings.cpp reports/test_rank_correlation.cpp
   LIBS arcid::reports arcid::experiments)
 target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
+# The rendered report's numbers against the fixture's CSV files (reads report.md only).
+arcid_add_test(test_report_rendering
+  SOURCES reports/test_report_rendering.cpp
+  LIBS arcid::reports)
+target_compile_definitions(test_report_rendering PRIVATE
+  ARCID_REPORT_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture")
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)

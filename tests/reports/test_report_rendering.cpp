@@ -1,0 +1,664 @@
+// The report's numbers against the fixture run they are rendered from. The report is rendered
+// once from tests/reports/fixture through the public write_report; the test then reads only
+// report.md and the fixture's CSV files: every table cell and every number of the findings
+// checked here is recomputed from the CSVs in this file (its own CSV reader, its own medians'
+// comparisons, ratios, differences and unit conversions), never through the report's code. A
+// wrong column, a swapped row, a wrong rounding or a wrong unit changes a cell and fails.
+//
+// The rendering rules restated here (the contract of reports/src/sections.hpp): numbers in
+// "%.3g" unless a table states more digits, "—" for NaN, "∞" for +inf, "v ± se" with the
+// standard error in "%.2g" (just "v" when the SE is NaN or v infinite); a method named in a
+// finding reads "name (v ± se unit; p % failed)"; two methods differ when their distances from
+// the metric's target differ by at least 2·√(se_a² + se_b²).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arcid/reports/report.hpp"
+#include "csv_rows.hpp"
+
+namespace {
+
+using arcid::test::CsvRow;
+namespace fs = std::filesystem;
+
+const fs::path kFixture = ARCID_REPORT_FIXTURE;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot read " << path;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<CsvRow> csv(const std::string& experiment, const std::string& file) {
+  auto rows = arcid::test::parse_csv_rows(read_text(kFixture / experiment / file));
+  EXPECT_FALSE(rows.empty()) << experiment << "/" << file;
+  return rows;
+}
+
+// A cell as a number: strtod reads "nan" and "inf" as the experiments write them.
+double num(const CsvRow& row, const std::string& column) {
+  const auto it = row.find(column);
+  if (it == row.end()) {
+    ADD_FAILURE() << "no column " << column;
+    return std::nan("");
+  }
+  if (it->second.empty()) return std::nan("");
+  return std::strtod(it->second.c_str(), nullptr);
+}
+
+std::string cell(const CsvRow& row, const std::string& column) {
+  const auto it = row.find(column);
+  if (it == row.end()) ADD_FAILURE() << "no column " << column;
+  return it == row.end() ? std::string() : it->second;
+}
+
+std::string g(double v, int digits = 3) {
+  if (std::isnan(v)) return "—";
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string pm(double v, double se) {
+  if (std::isnan(se) || std::isinf(v)) return g(v);
+  return g(v) + " ± " + g(se, 2);
+}
+
+std::string percent(double rate) { return g(100.0 * rate) + " %"; }
+
+// ---- report.md, parsed ----
+
+struct MdTable {
+  std::string caption;  // the italic line before the table
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+struct MdSection {
+  std::vector<std::string> summary;  // the quoted opening lines
+  std::vector<std::string> bullets;
+  std::vector<MdTable> tables;
+};
+
+std::vector<std::string> split_row(const std::string& line) {
+  // "| a | b |": cells between the pipes (the report never puts a pipe inside a cell).
+  std::vector<std::string> cells;
+  std::size_t start = 1;
+  for (std::size_t bar = line.find('|', start); bar != std::string::npos;
+       bar = line.find('|', start)) {
+    std::string c = line.substr(start, bar - start);
+    const auto b = c.find_first_not_of(' ');
+    const auto e = c.find_last_not_of(' ');
+    cells.push_back(b == std::string::npos ? std::string() : c.substr(b, e - b + 1));
+    start = bar + 1;
+  }
+  return cells;
+}
+
+// Sections keyed by the experiment name that closes their heading: "## Title (name)".
+std::map<std::string, MdSection> parse_report(const std::string& md) {
+  std::map<std::string, MdSection> out;
+  MdSection* section = nullptr;
+  std::string caption;
+  std::istringstream in(md);
+  std::string line;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) {
+      const auto open = line.rfind('(');
+      section = &out[line.substr(open + 1, line.size() - open - 2)];
+      in_table = false;
+      continue;
+    }
+    if (section == nullptr) continue;
+    if (!line.empty() && line.front() == '|') {
+      if (!in_table) {
+        section->tables.push_back({caption, split_row(line), {}});
+        in_table = true;
+      } else if (line.rfind("|---", 0) != 0) {
+        section->tables.back().rows.push_back(split_row(line));
+      }
+      continue;
+    }
+    in_table = false;
+    if (line.size() > 2 && line.front() == '*' && line.back() == '*') {
+      caption = line.substr(1, line.size() - 2);
+    } else if (line.rfind("- ", 0) == 0) {
+      section->bullets.push_back(line.substr(2));
+    } else if (line.rfind("> ", 0) == 0) {
+      section->summary.push_back(line.substr(2));
+    }
+  }
+  return out;
+}
+
+class ReportRendering : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = new fs::path(fs::temp_directory_path() /
+                        ("arcid_report_rendering_" + std::to_string(::getpid())));
+    fs::remove_all(*out_);
+    const auto files = arcid::reports::write_report(kFixture, *out_);
+    report_ = new std::map<std::string, MdSection>(parse_report(read_text(files.markdown)));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*out_);
+    delete out_;
+    delete report_;
+  }
+
+  static const MdSection& section(const std::string& name) {
+    const auto it = report_->find(name);
+    if (it == report_->end()) {
+      ADD_FAILURE() << "no section " << name;
+      static const MdSection empty;
+      return empty;
+    }
+    return it->second;
+  }
+
+  // The table of `name` whose caption starts with `caption`.
+  static const MdTable& table(const std::string& name, const std::string& caption) {
+    for (const auto& t : section(name).tables) {
+      if (t.caption.rfind(caption, 0) == 0) return t;
+    }
+    ADD_FAILURE() << name << ": no table captioned '" << caption << "...'";
+    static const MdTable empty;
+    return empty;
+  }
+
+  // The bullet of `name` that starts with `prefix` (exactly one).
+  static std::string bullet(const std::string& name, const std::string& prefix) {
+    std::vector<std::string> hits;
+    for (const auto& b : section(name).bullets) {
+      if (b.rfind(prefix, 0) == 0) hits.push_back(b);
+    }
+    EXPECT_EQ(hits.size(), 1u) << name << ": bullets starting '" << prefix << "'";
+    return hits.empty() ? std::string() : hits.front();
+  }
+
+  static fs::path* out_;
+  static std::map<std::string, MdSection>* report_;
+};
+
+fs::path* ReportRendering::out_ = nullptr;
+std::map<std::string, MdSection>* ReportRendering::report_ = nullptr;
+
+using CellRule = std::function<std::string(const CsvRow&)>;
+
+// Every cell of `t` against its rule applied to the CSV row it renders, rows in order.
+void expect_table(const MdTable& t, const std::vector<std::string>& header,
+                  const std::vector<CsvRow>& rows, const std::vector<CellRule>& rules) {
+  ASSERT_EQ(header.size(), rules.size());
+  EXPECT_EQ(t.header, header) << t.caption;
+  ASSERT_EQ(t.rows.size(), rows.size()) << t.caption;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    ASSERT_EQ(t.rows[r].size(), header.size()) << t.caption << ", row " << r;
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      EXPECT_EQ(t.rows[r][c], rules[c](rows[r]))
+          << t.caption << "\n  row " << r << " (" << t.rows[r][0] << "), column '" << header[c]
+          << "'";
+    }
+  }
+}
+
+CellRule text(const std::string& column) {
+  return [column](const CsvRow& r) { return cell(r, column); };
+}
+CellRule fixed(const std::string& column, int digits = 3, double scale = 1.0) {
+  return [=](const CsvRow& r) { return g(scale * num(r, column), digits); };
+}
+CellRule with_se(const std::string& column) {
+  return [column](const CsvRow& r) { return pm(num(r, column), num(r, "se_" + column)); };
+}
+
+std::vector<CsvRow> where(const std::vector<CsvRow>& rows, const std::string& column,
+                          const std::string& value) {
+  std::vector<CsvRow> out;
+  std::copy_if(rows.begin(), rows.end(), std::back_inserter(out),
+               [&](const CsvRow& r) { return cell(r, column) == value; });
+  return out;
+}
+
+std::vector<std::string> distinct(const std::vector<CsvRow>& rows, const std::string& column) {
+  std::vector<std::string> out;
+  for (const auto& r : rows) {
+    if (std::find(out.begin(), out.end(), cell(r, column)) == out.end()) {
+      out.push_back(cell(r, column));
+    }
+  }
+  return out;
+}
+
+// ---- comparisons of methods, recomputed ----
+
+struct Value {
+  std::string method;
+  double v, se, failure_rate;
+  int trials;
+};
+
+std::vector<Value> values(const std::vector<CsvRow>& summary, const std::string& scenario,
+                          const std::string& column) {
+  std::vector<Value> out;
+  for (const auto& r : where(summary, "scenario", scenario)) {
+    if (std::isnan(num(r, column))) continue;
+    out.push_back({cell(r, "method"), num(r, column), num(r, "se_" + column),
+                   num(r, "failure_rate"), static_cast<int>(num(r, "trials"))});
+  }
+  return out;
+}
+
+std::string named(const Value& m, const std::string& unit) {
+  const std::string v = pm(m.v, m.se);
+  return m.method + " (" + (unit.empty() ? v : v + " " + unit) + "; " + percent(m.failure_rate) +
+         " failed)";
+}
+
+// The failure rate's standard error as summary.csv smooths it: p = (failures + ½)/(n + 1).
+double failure_se(const Value& m) {
+  const double p = (m.failure_rate * m.trials + 0.5) / (m.trials + 1.0);
+  return std::sqrt(p * (1.0 - p) / m.trials);
+}
+
+// Two methods differ when their distances from the target differ by at least two SEs of the
+// difference; an undefined (infinite) median is compared by the failure rates instead, and a
+// NaN or infinite SE never separates two methods.
+bool differ(const Value& a, const Value& b, double target) {
+  const double da = std::abs(a.v - target), db = std::abs(b.v - target);
+  if (std::isinf(std::max(da, db))) {
+    if (std::isinf(std::min(da, db))) return false;
+    return std::abs(a.failure_rate - b.failure_rate) >=
+           2.0 * std::hypot(failure_se(a), failure_se(b));
+  }
+  const double d = std::abs(da - db), se = std::hypot(a.se, b.se);
+  return std::isfinite(se) && d > 0 && d >= 2.0 * se;
+}
+
+// "better vs worse: …" for finite values, recomputed: the ratio of the worse to the better
+// value, the difference of their distances from the target, its SE, and either the number of
+// SEs or the trial count that would make the difference two SEs.
+std::string comparison(const Value& better, const Value& worse, double target,
+                       const std::string& unit, bool ratio) {
+  const double d = std::abs(worse.v - target) - std::abs(better.v - target);
+  const double se = std::hypot(better.se, worse.se);
+  const auto u = [&](const std::string& s) { return unit.empty() ? s : s + " " + unit; };
+  std::string text = named(better, unit) + " vs " + named(worse, unit) + ": ";
+  const int n = std::max(better.trials, worse.trials);
+  if (d > 0 && d >= 2.0 * se) {
+    if (ratio && better.v != 0.0 && std::signbit(better.v) == std::signbit(worse.v)) {
+      text += g(std::abs(worse.v) / std::abs(better.v)) + "× ";
+    }
+    return text + "(difference " + u(g(d) + " ± " + g(se, 2)) + ", " + g(d / se, 2) + " SE)";
+  }
+  text += "indistinguishable at " + std::to_string(n) + " trials";
+  if (d == 0.0) return text + " (equal values)";
+  const double settle = std::ceil(n * std::pow(2.0 * se / d, 2));
+  text += " (difference " + u(g(d) + " ± " + g(se, 2));
+  if (settle > 100.0 * n) {
+    text += "; too small to settle with a practical trial count";
+  } else {
+    text += "; about " + std::to_string(static_cast<long long>(settle)) + " trials would settle it";
+  }
+  return text + ")";
+}
+
+// ---- fitter-comparison ----
+
+TEST_F(ReportRendering, FitterComparisonTablesAreSummaryAndTimingColumns) {
+  const auto summary = csv("fitter-comparison", "summary.csv");
+  const auto timing = csv("fitter-comparison", "timing.csv");
+  const auto microseconds = [&](const CsvRow& r) {
+    for (const auto& t : timing) {
+      if (cell(t, "scenario") == cell(r, "scenario") && cell(t, "method") == cell(r, "method")) {
+        return g(num(t, "median_ns_per_fit") / 1000.0);
+      }
+    }
+    return std::string("—");
+  };
+  const auto mse_kcr = [](const CsvRow& r) {
+    return g(num(r, "mse_kcr_a_converged")) + " · " + g(num(r, "mse_kcr_b_converged")) + " · " +
+           g(num(r, "mse_kcr_R_converged"));
+  };
+  const auto scenarios = distinct(summary, "scenario");
+  ASSERT_EQ(scenarios.size(), 3u);
+  for (const auto& scenario : scenarios) {
+    const auto rows = where(summary, "scenario", scenario);
+    const std::string n = cell(rows.front(), "n_points");
+    expect_table(
+        table("fitter-comparison", "N = " + n + " (" + cell(rows.front(), "trials") + " trials;"),
+        {"method", "failure rate", "median centre distance", "(converged only)", "median abs ΔR",
+         "mean ΔR (bias, converged)", "median q / 2.366", "mean q / 3 (converged)",
+         "MSE/KCR of a · b · R (converged)", "mean iterations", "median time (µs)"},
+        rows,
+        {text("method"), with_se("failure_rate"), with_se("median_center_error"),
+         fixed("median_center_error_converged"), with_se("median_radius_error"),
+         with_se("bias_radius_converged"), with_se("q_median_ratio"),
+         fixed("q_mean_ratio_converged"), mse_kcr, fixed("mean_iterations"), microseconds});
+  }
+}
+
+TEST_F(ReportRendering, FitterComparisonTimingFindingRanksTheTimingFile) {
+  const auto summary = csv("fitter-comparison", "summary.csv");
+  const auto timing = csv("fitter-comparison", "timing.csv");
+  for (const auto& scenario : distinct(timing, "scenario")) {
+    auto rows = where(timing, "scenario", scenario);
+    std::stable_sort(rows.begin(), rows.end(), [](const CsvRow& a, const CsvRow& b) {
+      return num(a, "median_ns_per_fit") < num(b, "median_ns_per_fit");
+    });
+    const auto failed = [&](const std::string& method) {
+      return percent(num(where(where(summary, "scenario", scenario), "method", method).at(0),
+                         "failure_rate")) +
+             " failed";
+    };
+    const auto riemann = std::find_if(
+        rows.begin(), rows.end(), [](const CsvRow& r) { return cell(r, "method") == "riemann"; });
+    ASSERT_NE(riemann, rows.end());
+    const std::string n = cell(rows.front(), "n_points");
+    const std::string expected =
+        "fastest " + cell(rows.front(), "method") + " (" +
+        g(num(rows.front(), "median_ns_per_fit") / 1000.0) + " µs; " +
+        failed(cell(rows.front(), "method")) + "); Riemann ranks " +
+        std::to_string(riemann - rows.begin() + 1) + " of " + std::to_string(rows.size()) + " (" +
+        g(num(*riemann, "median_ns_per_fit") / 1000.0) + " µs; " + failed("riemann") + ").";
+    const std::string line = bullet("fitter-comparison", "N = " + n + ", time per fit");
+    EXPECT_NE(line.find(expected), std::string::npos) << line << "\n  expected: " << expected;
+  }
+}
+
+struct MetricSpec {
+  std::string column, label, unit;
+  double target;
+  bool is_signed;
+};
+
+// Per scenario and metric: the best method, the set of methods within 2 SE of it, and the
+// comparison with the method farthest from the target, all recomputed from summary.csv.
+TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
+  const auto summary = csv("fitter-comparison", "summary.csv");
+  const std::vector<MetricSpec> metrics{
+      {"failure_rate", "failure rate", "", 0.0, false},
+      {"median_center_error", "median centre distance", "R", 0.0, false},
+      {"median_radius_error", "median |R̂ − R|", "R", 0.0, false},
+      {"q_median_ratio", "median q / 2.366", "", 1.0, false},
+      {"bias_radius_converged", "radius bias (converged trials)", "R", 0.0, true},
+      {"q_mean_ratio_converged", "mean q / 3 (converged trials)", "", 1.0, false},
+      {"mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0, false},
+      {"mse_kcr_b_converged", "MSE/KCR of b (converged trials)", "", 1.0, false},
+      {"mse_kcr_R_converged", "MSE/KCR of R (converged trials)", "", 1.0, false}};
+  for (const auto& scenario : distinct(summary, "scenario")) {
+    const std::string n = cell(where(summary, "scenario", scenario).front(), "n_points");
+    struct Spread {
+      double ratio;
+      std::string label;
+    };
+    std::vector<Spread> spreads;
+    for (const auto& m : metrics) {
+      auto vals = values(summary, scenario, m.column);
+      ASSERT_GE(vals.size(), 2u);
+      for (const auto& v : vals) ASSERT_TRUE(std::isfinite(v.v)) << m.column;  // fixture: no inf
+      std::stable_sort(vals.begin(), vals.end(), [&](const Value& a, const Value& b) {
+        return std::abs(a.v - m.target) < std::abs(b.v - m.target);
+      });
+      const Value& best = vals.front();
+      const Value& worst = vals.back();
+      const std::string line = bullet("fitter-comparison", "N = " + n + ", " + m.label + ": ");
+      const std::string best_is = m.target != 0.0 ? "closest to " + g(m.target)
+                                  : m.is_signed   ? std::string("closest to 0")
+                                                  : std::string("lowest");
+      EXPECT_EQ(
+          line.rfind("N = " + n + ", " + m.label + ": " + best_is + ": " + named(best, m.unit), 0),
+          0u)
+          << line;
+      // The methods the finding calls indistinguishable from the best, as a set.
+      std::set<std::string> tied;
+      for (std::size_t k = 1; k < vals.size(); ++k) {
+        if (!differ(best, vals[k], m.target)) {
+          tied.insert(vals[k].method + " (" + percent(vals[k].failure_rate) + " failed)");
+        }
+      }
+      std::set<std::string> listed;
+      const std::string list_mark = " trials: ";
+      const auto list_at = line.find(list_mark);
+      const auto list_end = line.find(". Largest difference");
+      if (tied.size() + 1 == vals.size()) {
+        EXPECT_NE(line.find("; every method is indistinguishable from it at"), std::string::npos)
+            << line;
+      } else if (tied.empty()) {
+        EXPECT_NE(line.find(", ahead of every other method by more than 2 SE"), std::string::npos)
+            << line;
+      } else {
+        ASSERT_NE(list_at, std::string::npos) << line;
+        std::string names =
+            line.substr(list_at + list_mark.size(), list_end - list_at - list_mark.size());
+        for (std::size_t at = 0; at < names.size();) {
+          const auto close = names.find(')', at);
+          listed.insert(names.substr(at, close + 1 - at));
+          at = close + 3;  // past "), "
+        }
+        EXPECT_EQ(listed, tied) << line;
+      }
+      const std::string largest =
+          ". Largest difference: " + comparison(best, worst, m.target, m.unit, !m.is_signed) + ".";
+      ASSERT_NE(list_end, std::string::npos) << line;
+      EXPECT_EQ(line.substr(list_end), largest) << line;
+      const bool distinguishable = differ(best, worst, m.target);
+      if (distinguishable && !m.is_signed) {
+        spreads.push_back({std::abs(worst.v) / std::abs(best.v), m.label});
+      }
+    }
+    // The opening line: the three metrics whose extremes are farthest apart, largest first.
+    std::stable_sort(spreads.begin(), spreads.end(),
+                     [](const Spread& a, const Spread& b) { return a.ratio > b.ratio; });
+    std::string expected = "N = " + n +
+                           ", Where the methods differ most (worst over best value, differences "
+                           "of at least 2 SE only): ";
+    for (std::size_t k = 0; k < spreads.size() && k < 3; ++k) {
+      expected += (k ? "; " : "") + spreads[k].label + " " + g(spreads[k].ratio) + "×";
+    }
+    ASSERT_FALSE(spreads.empty());
+    expected += ".";
+    EXPECT_EQ(bullet("fitter-comparison", "N = " + n + ", Where"), expected);
+  }
+}
+
+// ---- noise-arc-sweep ----
+
+TEST_F(ReportRendering, NoiseArcSweepBreakdownsAreCountedFromTheSummary) {
+  const auto summary = csv("noise-arc-sweep", "summary.csv");
+  const auto methods = distinct(summary, "method");
+  int clean = 0;
+  for (const auto& m : methods) {
+    const auto rows = where(summary, "method", m);
+    int bad = 0, undefined = 0;
+    double worst_q = 0.0;
+    std::string worst;
+    for (const auto& r : rows) {
+      const double q = num(r, "q_median_ratio"), f = num(r, "failure_rate");
+      if (!std::isfinite(q)) ++undefined;
+      if (q > 2.0 || f > 0.05) {  // the manifest's breakdown rule
+        ++bad;
+        if (q > worst_q) {
+          worst_q = q;
+          worst =
+              cell(r, "scenario") + ", median q / 2.366 = " + g(q) + ", " + percent(f) + " failed";
+        }
+      }
+    }
+    clean += bad == 0;
+    std::string expected = m + ": breaks down in " + std::to_string(bad) + " of " +
+                           std::to_string(rows.size()) + " cells";
+    if (undefined) {
+      expected += " (" + std::to_string(undefined) + " with half or more of the fits failed)";
+    }
+    if (bad) expected += "; worst " + worst;
+    EXPECT_EQ(bullet("noise-arc-sweep", m + ": breaks down"), expected);
+  }
+  const auto& opening = section("noise-arc-sweep").summary;
+  EXPECT_TRUE(std::any_of(opening.begin(), opening.end(), [&](const std::string& s) {
+    return s.rfind(std::to_string(clean) + " of " + std::to_string(methods.size()) + " methods ",
+                   0) == 0;
+  }));
+}
+
+TEST_F(ReportRendering, NoiseArcSweepTallyOfLeadersIsRecomputed) {
+  const auto summary = csv("noise-arc-sweep", "summary.csv");
+  const auto methods = distinct(summary, "method");
+  const auto scenarios = distinct(summary, "scenario");
+  std::map<std::string, int> leading;
+  int decided = 0;
+  for (const auto& scenario : scenarios) {
+    const auto vals = values(summary, scenario, "q_median_ratio");
+    if (vals.size() < 2) continue;
+    const auto best = *std::min_element(
+        vals.begin(), vals.end(),
+        [](const Value& a, const Value& b) { return std::abs(a.v - 1.0) < std::abs(b.v - 1.0); });
+    int tied = 0;
+    for (const auto& v : vals) {
+      if (v.method == best.method || !differ(best, v, 1.0)) {
+        ++leading[v.method];
+        ++tied;
+      }
+    }
+    decided += tied == 1;
+  }
+  std::string expected =
+      "Closest to the bound (median q / 2.366 nearest 1) or within 2 SE of the "
+      "closest, over " +
+      std::to_string(scenarios.size()) + " cells: ";
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    expected += (k ? ", " : "") + methods[k] + " " + std::to_string(leading[methods[k]]);
+  }
+  expected += ". A single method is ahead by more than 2 SE in " + std::to_string(decided) +
+              " cells; in the others the trial count does not separate the leaders.";
+  EXPECT_EQ(bullet("noise-arc-sweep", "Closest to the bound"), expected);
+}
+
+// ---- ankle-workspace, robot-design, mpi-scaling ----
+
+TEST_F(ReportRendering, AnkleWorkspaceTablesAreTheWorkspaceRanges) {
+  const auto ws = csv("ankle-workspace", "workspace.csv");
+  const std::vector<CellRule> rules{
+      text("quantity"),
+      fixed("min", 4),
+      fixed("seed_min", 4),
+      [](const CsvRow& r) { return g(num(r, "min") - num(r, "seed_min"), 2); },
+      fixed("max", 4),
+      fixed("seed_max", 4),
+      [](const CsvRow& r) { return g(num(r, "max") - num(r, "seed_max"), 2); }};
+  const std::vector<std::string> header{"quantity", "min", "seed min", "Δ", "max", "seed max", "Δ"};
+  const std::map<std::string, std::string> caption{{"table1", "Table 1:"},
+                                                   {"table2", "Table 2:"},
+                                                   {"table3", "Table 3:"},
+                                                   {"axis_angles", "Angles between axes"}};
+  for (const auto& [name, title] : caption) {
+    const auto rows = where(ws, "table", name);
+    expect_table(table("ankle-workspace", title), header, rows, rules);
+    // The finding's largest difference: the largest |Δ| over min and max, in the table's unit.
+    double worst = 0.0;
+    for (const auto& r : rows) {
+      worst = std::max({worst, std::abs(num(r, "min") - num(r, "seed_min")),
+                        std::abs(num(r, "max") - num(r, "seed_max"))});
+    }
+    const std::string line = bullet("ankle-workspace", name + ": ");
+    EXPECT_NE(line.find("largest difference from the seed " + g(worst) + " " +
+                        cell(rows.front(), "unit")),
+              std::string::npos)
+        << line;
+  }
+}
+
+TEST_F(ReportRendering, RobotDesignTablesAreTheDesignAndSingularityFiles) {
+  expect_table(table("robot-design", "Design check"), {"mode", "quantity", "unit", "arcid", "seed"},
+               csv("robot-design", "design.csv"),
+               {text("mode"), text("quantity"), text("unit"), fixed("value", 4), fixed("seed", 4)});
+  expect_table(table("robot-design", "Singular configurations"),
+               {"D1 (cm)", "D2 (cm)", "det J_q changes sign", "min σ(J_q) (m)",
+                "singular θdp at θie = 0 (°)"},
+               csv("robot-design", "singularity.csv"),
+               {fixed("d1_m", 3, 100.0), fixed("d2_m", 3, 100.0),
+                [](const CsvRow& r) { return cell(r, "sign_change") == "1" ? "yes" : "no"; },
+                fixed("min_sigma_m"), fixed("crossing_theta_dp_deg")});
+}
+
+TEST_F(ReportRendering, MpiScalingSpeedUpsAreAgainstTheFirstConfiguration) {
+  const auto rows = csv("mpi-scaling", "scaling.csv");
+  const double base = num(rows.front(), "wall_s");
+  expect_table(table("mpi-scaling", "One noise-arc-sweep run"),
+               {"configuration", "wall time (s)", "speed-up"}, rows,
+               {text("configuration"), fixed("wall_s"),
+                [base](const CsvRow& r) { return g(base / num(r, "wall_s")); }});
+  std::string speedups = "Speed-up against 1 thread: ";
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    speedups += (k > 1 ? ", " : "") + cell(rows[k], "configuration") + " " +
+                g(base / num(rows[k], "wall_s")) + "×";
+  }
+  const auto& opening = section("mpi-scaling").summary;
+  EXPECT_TRUE(std::any_of(opening.begin(), opening.end(), [&](const std::string& s) {
+    return s.rfind(speedups, 0) == 0;
+  })) << speedups;
+}
+
+// ---- identification and observability ----
+
+TEST_F(ReportRendering, IdentificationTablesAreTheSummaryColumns) {
+  for (const std::string name : {"identification-simulated", "identification-experimental"}) {
+    const auto summary = csv(name, "summary.csv");
+    for (const auto& scenario : distinct(summary, "scenario")) {
+      const auto rows = where(summary, "scenario", scenario);
+      const auto& first = rows.front();
+      expect_table(
+          table(name, scenario + ": " + cell(first, "dp_points") + " DP + " +
+                          cell(first, "ie_points") + " IE points, σ = " + cell(first, "sigma") +
+                          " mm, " + cell(first, "trials") + " trials"),
+          {"method", "failure rate", "STJ angle (°)", "STJ position (mm)", "UAJ angle (°)",
+           "UAJ position (mm)", "a error (mm)", "UAJ–STJ angle err. (°)", "median q / 5.348"},
+          rows,
+          {text("method"), fixed("failure_rate"), with_se("median_axis_angle_deg"),
+           with_se("median_axis_distance"), with_se("median_uaj_angle_deg"),
+           with_se("median_uaj_distance"), with_se("median_a_error"),
+           fixed("median_uaj_stj_angle_error_deg"), fixed("q_median_ratio")});
+    }
+  }
+}
+
+TEST_F(ReportRendering, ObservabilityTableIsTheIndicesAndTheGeometricFitsError) {
+  auto rows = csv("observability", "observability.csv");
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [](const CsvRow& r) { return cell(r, "jacobian") == "circle3"; }),
+             rows.end());
+  const auto summary = csv("observability", "summary.csv");
+  const auto error = [&](const CsvRow& r) {
+    if (cell(r, "jacobian") != "plane") return std::string();
+    const auto s =
+        where(where(summary, "scenario", cell(r, "pose_set")), "method", "svd+geometric3d");
+    if (s.size() != 1) return std::string("no summary row");
+    return with_se("median_axis_angle_deg")(s[0]) + " (" + percent(num(s[0], "failure_rate")) +
+           " failed)";
+  };
+  expect_table(table("observability", "Observability of the identification Jacobians"),
+               {"pose set", "Jacobian", "points", "rank", "O4 (seed's O)", "O1", "O2", "O3", "O5",
+                "median STJ angle err. (°) of geometric3d, σ = 0.4 mm, all trials"},
+               rows,
+               {text("pose_set"), text("jacobian"), text("points"),
+                [](const CsvRow& r) { return cell(r, "rank") + "/" + cell(r, "parameters"); },
+                fixed("o4"), fixed("o1"), fixed("o2"), fixed("o3"), fixed("o5"), error});
+}
+
+}  // namespace
