@@ -75,6 +75,9 @@ report-ankle-reproduced-always	reports/src/section_ankle_workspace.cpp	arcid	^re
 report-ankle-tolerance-10x	reports/src/section_ankle_workspace.cpp	arcid	^reports\.ankle_finding$	"mm", 1.45},	"mm", 14.5},
 report-spearman-no-mid-rank	reports/src/rank_correlation.cpp	test_reports	^RankCorrelation\.	const double mean_rank = 0.5 * static_cast<double>(first + 1 + last);	const double mean_rank = static_cast<double>(first + 1);
 report-spearman-unnormalised	reports/src/rank_correlation.cpp	test_reports	^RankCorrelation\.	return sxy / std::sqrt(sxx * syy);	return sxy / sxx;
+report-fitter-column-swapped	reports/src/section_fitter_comparison.cpp	test_report_rendering	^ReportRendering\.	fmt(summary.number(r, "q_mean_ratio_converged")),	fmt(summary.number(r, "q_median_ratio_converged")),
+report-se-rounding-3-digits	reports/src/section_common.cpp	test_report_rendering	^ReportRendering\.	return fmt(v) + " ± " + fmt(se, 2);	return fmt(v) + " ± " + fmt(se, 3);
+report-se-difference-summed	reports/src/findings.cpp	test_report_rendering	^ReportRendering\.	c.se_difference = std::hypot(c.better.se, c.worse.se);	c.se_difference = c.better.se + c.worse.se;
 CATALOGUE
 }
 
