@@ -389,27 +389,22 @@ struct MetricSpec {
 };
 
 // Per scenario and metric: the best method, the set of methods within 2 SE of it, and the
-// comparison with the method farthest from the target, all recomputed from summary.csv.
-TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
-  const auto summary = csv("fitter-comparison", "summary.csv");
-  const std::vector<MetricSpec> metrics{
-      {"failure_rate", "failure rate", "", 0.0, false},
-      {"median_center_error", "median centre distance", "R", 0.0, false},
-      {"median_radius_error", "median |R̂ − R|", "R", 0.0, false},
-      {"q_median_ratio", "median q / 2.366", "", 1.0, false},
-      {"bias_radius_converged", "radius bias (converged trials)", "R", 0.0, true},
-      {"q_mean_ratio_converged", "mean q / 3 (converged trials)", "", 1.0, false},
-      {"mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0, false},
-      {"mse_kcr_b_converged", "MSE/KCR of b (converged trials)", "", 1.0, false},
-      {"mse_kcr_R_converged", "MSE/KCR of R (converged trials)", "", 1.0, false}};
+// comparison with the method farthest from the target, all recomputed from summary.csv; then the
+// opening line that lists the three metrics whose extremes are farthest apart. `prefix` is how
+// the section names the scenario at the start of each bullet.
+void expect_metric_findings(const std::string& experiment, const std::vector<MetricSpec>& metrics,
+                            const std::function<std::string(const std::string&)>& prefix,
+                            const std::function<std::string(const std::string&)>& bullet) {
+  const auto summary = csv(experiment, "summary.csv");
   for (const auto& scenario : distinct(summary, "scenario")) {
-    const std::string n = cell(where(summary, "scenario", scenario).front(), "n_points");
+    const std::string at = prefix(scenario);
     struct Spread {
       double ratio;
       std::string label;
     };
     std::vector<Spread> spreads;
     for (const auto& m : metrics) {
+      SCOPED_TRACE(experiment + ", " + scenario + ", " + m.label);
       auto vals = values(summary, scenario, m.column);
       ASSERT_GE(vals.size(), 2u);
       for (const auto& v : vals) ASSERT_TRUE(std::isfinite(v.v)) << m.column;  // fixture: no inf
@@ -418,13 +413,11 @@ TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
       });
       const Value& best = vals.front();
       const Value& worst = vals.back();
-      const std::string line = bullet("fitter-comparison", "N = " + n + ", " + m.label + ": ");
+      const std::string line = bullet(at + m.label + ": ");
       const std::string best_is = m.target != 0.0 ? "closest to " + g(m.target)
                                   : m.is_signed   ? std::string("closest to 0")
                                                   : std::string("lowest");
-      EXPECT_EQ(
-          line.rfind("N = " + n + ", " + m.label + ": " + best_is + ": " + named(best, m.unit), 0),
-          0u)
+      EXPECT_EQ(line.rfind(at + m.label + ": " + best_is + ": " + named(best, m.unit), 0), 0u)
           << line;
       // The methods the finding calls indistinguishable from the best, as a set.
       std::set<std::string> tied;
@@ -433,48 +426,87 @@ TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
           tied.insert(vals[k].method + " (" + percent(vals[k].failure_rate) + " failed)");
         }
       }
-      std::set<std::string> listed;
       const std::string list_mark = " trials: ";
       const auto list_at = line.find(list_mark);
       const auto list_end = line.find(". Largest difference");
+      ASSERT_NE(list_end, std::string::npos) << line;
       if (tied.size() + 1 == vals.size()) {
-        EXPECT_NE(line.find("; every method is indistinguishable from it at"), std::string::npos)
+        EXPECT_NE(line.find("; every method is indistinguishable from it at " +
+                            std::to_string(best.trials) + " trials."),
+                  std::string::npos)
             << line;
       } else if (tied.empty()) {
         EXPECT_NE(line.find(", ahead of every other method by more than 2 SE"), std::string::npos)
             << line;
       } else {
         ASSERT_NE(list_at, std::string::npos) << line;
-        std::string names =
+        const std::string names =
             line.substr(list_at + list_mark.size(), list_end - list_at - list_mark.size());
-        for (std::size_t at = 0; at < names.size();) {
-          const auto close = names.find(')', at);
-          listed.insert(names.substr(at, close + 1 - at));
-          at = close + 3;  // past "), "
+        std::set<std::string> listed;
+        for (std::size_t k = 0; k < names.size();) {
+          const auto close = names.find(')', k);
+          listed.insert(names.substr(k, close + 1 - k));
+          k = close + 3;  // past "), "
         }
         EXPECT_EQ(listed, tied) << line;
       }
-      const std::string largest =
-          ". Largest difference: " + comparison(best, worst, m.target, m.unit, !m.is_signed) + ".";
-      ASSERT_NE(list_end, std::string::npos) << line;
-      EXPECT_EQ(line.substr(list_end), largest) << line;
-      const bool distinguishable = differ(best, worst, m.target);
-      if (distinguishable && !m.is_signed) {
-        spreads.push_back({std::abs(worst.v) / std::abs(best.v), m.label});
+      EXPECT_EQ(
+          line.substr(list_end),
+          ". Largest difference: " + comparison(best, worst, m.target, m.unit, !m.is_signed) + ".");
+      if (differ(best, worst, m.target) && !m.is_signed) {
+        const double ratio = best.v != 0.0 ? std::abs(worst.v) / std::abs(best.v) : INFINITY;
+        if (ratio > 1.0) spreads.push_back({ratio, m.label});
       }
     }
-    // The opening line: the three metrics whose extremes are farthest apart, largest first.
     std::stable_sort(spreads.begin(), spreads.end(),
                      [](const Spread& a, const Spread& b) { return a.ratio > b.ratio; });
-    std::string expected = "N = " + n +
-                           ", Where the methods differ most (worst over best value, differences "
-                           "of at least 2 SE only): ";
+    std::string expected =
+        at +
+        "Where the methods differ most (worst over best value, differences of at least 2 SE "
+        "only): ";
     for (std::size_t k = 0; k < spreads.size() && k < 3; ++k) {
-      expected += (k ? "; " : "") + spreads[k].label + " " + g(spreads[k].ratio) + "×";
+      expected += (k ? "; " : "") + spreads[k].label + " " +
+                  (std::isinf(spreads[k].ratio) ? "(best is 0)" : g(spreads[k].ratio) + "×");
     }
-    ASSERT_FALSE(spreads.empty());
-    expected += ".";
-    EXPECT_EQ(bullet("fitter-comparison", "N = " + n + ", Where"), expected);
+    if (spreads.empty()) expected += "nowhere: every difference is within 2 SE at this trial count";
+    EXPECT_EQ(bullet(at + "Where"), expected + ".");
+  }
+}
+
+TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
+  const auto summary = csv("fitter-comparison", "summary.csv");
+  expect_metric_findings(
+      "fitter-comparison",
+      {{"failure_rate", "failure rate", "", 0.0, false},
+       {"median_center_error", "median centre distance", "R", 0.0, false},
+       {"median_radius_error", "median |R̂ − R|", "R", 0.0, false},
+       {"q_median_ratio", "median q / 2.366", "", 1.0, false},
+       {"bias_radius_converged", "radius bias (converged trials)", "R", 0.0, true},
+       {"q_mean_ratio_converged", "mean q / 3 (converged trials)", "", 1.0, false},
+       {"mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0, false},
+       {"mse_kcr_b_converged", "MSE/KCR of b (converged trials)", "", 1.0, false},
+       {"mse_kcr_R_converged", "MSE/KCR of R (converged trials)", "", 1.0, false}},
+      [&](const std::string& scenario) {
+        return "N = " + cell(where(summary, "scenario", scenario).front(), "n_points") + ", ";
+      },
+      [](const std::string& start) { return bullet("fitter-comparison", start); });
+}
+
+TEST_F(ReportRendering, IdentificationMetricFindingsAreRecomputed) {
+  for (const std::string name : {"identification-simulated", "identification-experimental"}) {
+    expect_metric_findings(
+        name,
+        {{"failure_rate", "failure rate", "", 0.0, false},
+         {"median_axis_angle_deg", "median STJ direction error", "°", 0.0, false},
+         {"median_axis_distance", "median STJ position error", "mm", 0.0, false},
+         {"median_uaj_angle_deg", "median UAJ direction error", "°", 0.0, false},
+         {"median_uaj_distance", "median UAJ position error", "mm", 0.0, false},
+         {"median_a_error", "median D-H a error", "mm", 0.0, false},
+         {"median_uaj_stj_angle_error_deg", "median UAJ–STJ angle error", "°", 0.0, false},
+         {"median_radius_error", "median STJ |R̂ − R|", "mm", 0.0, false},
+         {"q_median_ratio", "median q / 5.348 (STJ circle)", "", 1.0, false}},
+        [](const std::string& scenario) { return scenario + ", "; },
+        [&](const std::string& start) { return bullet(name, start); });
   }
 }
 
@@ -659,6 +691,90 @@ TEST_F(ReportRendering, ObservabilityTableIsTheIndicesAndTheGeometricFitsError) 
                {text("pose_set"), text("jacobian"), text("points"),
                 [](const CsvRow& r) { return cell(r, "rank") + "/" + cell(r, "parameters"); },
                 fixed("o4"), fixed("o1"), fixed("o2"), fixed("o3"), fixed("o5"), error});
+}
+
+// ---- benchmarks ----
+
+// CPU time with the unit the size calls for.
+std::string duration(double ns) {
+  if (ns >= 1e6) return g(ns * 1e-6) + " ms";
+  if (ns >= 1e3) return g(ns * 1e-3) + " µs";
+  return g(ns) + " ns";
+}
+
+TEST_F(ReportRendering, BenchmarkTablesAreCpuTimesAndRatiosToTheMomentsKernel) {
+  const auto summary = csv("benchmarks", "summary.csv");
+  std::map<std::string, double> ns;
+  for (const auto& r : summary) ns[cell(r, "benchmark")] = num(r, "cpu_ns_per_fit");
+  // Each pivot table: its caption, first column, the benchmark behind (row label, N), and
+  // whether its cells carry the multiple of moments/<N> (recomputed here from the two times).
+  const struct {
+    std::string caption, first, family, scenario;
+    bool ratio;
+  } pivots[] = {{"2D circle fits on a 60° arc", "method", "circle2", "/arc60", true},
+                {"2D circle fits on the full circle", "method", "circle2", "/full", true},
+                {"3D circle fits", "method", "circle3", "", false},
+                {"The reference kernel", "benchmark", "moments", "", true},
+                {"Plane fits", "method", "plane", "", false}};
+  int cells = 0;
+  for (const auto& p : pivots) {
+    const MdTable& t = table("benchmarks", p.caption);
+    ASSERT_GE(t.header.size(), 2u) << p.caption;
+    EXPECT_EQ(t.header.front(), p.first);
+    std::set<std::string> labels;  // every benchmark of the family has its row
+    for (const auto& [name, v] : ns) {
+      const auto slash = name.rfind('/');
+      if (name.rfind(p.family + "/", 0) != 0) continue;
+      if (slash == p.family.size()) {  // <family>/<N>: the family is the row
+        labels.insert(p.family);
+        continue;
+      }
+      std::string label = name.substr(p.family.size() + 1, slash - p.family.size() - 1);
+      if (!p.scenario.empty()) {
+        if (label.size() <= p.scenario.size() ||
+            label.compare(label.size() - p.scenario.size(), p.scenario.size(), p.scenario) != 0) {
+          continue;
+        }
+        label.resize(label.size() - p.scenario.size());
+      }
+      labels.insert(label);
+    }
+    ASSERT_EQ(t.rows.size(), labels.size()) << p.caption;
+    for (const auto& row : t.rows) {
+      EXPECT_TRUE(labels.count(row.front())) << p.caption << ": row " << row.front();
+      for (std::size_t c = 1; c < t.header.size(); ++c) {
+        const std::string n = t.header[c].substr(std::string("N = ").size());
+        const std::string name = row.front() == p.family
+                                     ? p.family + "/" + n
+                                     : p.family + "/" + row.front() + p.scenario + "/" + n;
+        ASSERT_TRUE(ns.count(name)) << name;
+        std::string expected = duration(ns[name]);
+        if (p.ratio) expected += " (" + g(ns[name] / ns["moments/" + n]) + "×)";
+        EXPECT_EQ(row[c], expected) << p.caption << ": " << name;
+        ++cells;
+      }
+    }
+  }
+  EXPECT_GT(cells, 0);
+  expect_table(
+      table("benchmarks", "identify/ankle"), {"benchmark", "CPU time per call"},
+      where(summary, "benchmark", "identify/ankle"),
+      {text("benchmark"), [](const CsvRow& r) { return duration(num(r, "cpu_ns_per_fit")); }});
+  const auto mc = csv("benchmarks", "mc.csv");
+  const double wall1 = num(mc.front(), "fits_per_second_wall");
+  const double cpu1 = num(mc.front(), "fits_per_cpu_second");
+  expect_table(table("benchmarks", "The fitter-comparison workload"),
+               {"Monte Carlo runner", "fits/s (wall)", "× 1 thread (wall)", "fits per CPU-second",
+                "CPU efficiency vs 1 thread"},
+               mc,
+               {text("benchmark"), fixed("fits_per_second_wall", 4),
+                [=](const CsvRow& r) { return g(num(r, "fits_per_second_wall") / wall1); },
+                fixed("fits_per_cpu_second", 4),
+                [=](const CsvRow& r) { return g(num(r, "fits_per_cpu_second") / cpu1); }});
+  expect_table(table("benchmarks", "Iterations over"),
+               {"geometric fit", "N", "median iterations", "max"},
+               csv("benchmarks", "iterations.csv"),
+               {text("method"), text("n"), text("median_iterations"), text("max_iterations")});
 }
 
 }  // namespace
