@@ -693,6 +693,31 @@ TEST_F(ReportRendering, ObservabilityTableIsTheIndicesAndTheGeometricFitsError) 
                 fixed("o4"), fixed("o1"), fixed("o2"), fixed("o3"), fixed("o5"), error});
 }
 
+// ---- axis-methods: the generic summary table ----
+
+// The summary table any study gets (scenario × method, key columns): a column the study does not
+// write reads "—".
+TEST_F(ReportRendering, AxisMethodsSummaryTableIsTheKeyColumns) {
+  const auto summary = csv("axis-methods", "summary.csv");
+  const auto opt = [](const CsvRow& r, const std::string& column) {
+    return r.count(column) ? num(r, column) : std::nan("");
+  };
+  const auto opt_se = [&](const std::string& column) {
+    return [=](const CsvRow& r) { return pm(opt(r, column), opt(r, "se_" + column)); };
+  };
+  expect_table(
+      table("axis-methods", "axis-methods summary (key columns)"),
+      {"scenario", "method", "failure rate", "median centre err.", "(converged only)",
+       "median abs ΔR", "bias R (converged)", "median q/med χ²", "mean q/dof (converged)",
+       "mean iter.", "median axis angle (°)", "median axis dist."},
+      summary,
+      {text("scenario"), text("method"), with_se("failure_rate"), with_se("median_center_error"),
+       [=](const CsvRow& r) { return g(opt(r, "median_center_error_converged")); },
+       with_se("median_radius_error"), opt_se("bias_radius_converged"), with_se("q_median_ratio"),
+       opt_se("q_mean_ratio_converged"), fixed("mean_iterations"), with_se("median_axis_angle_deg"),
+       with_se("median_axis_distance")});
+}
+
 // ---- benchmarks ----
 
 // CPU time with the unit the size calls for.
