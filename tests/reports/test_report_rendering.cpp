@@ -510,6 +510,82 @@ TEST_F(ReportRendering, IdentificationMetricFindingsAreRecomputed) {
   }
 }
 
+// The seed's statements: each names its metric and the two methods; the comparison and the
+// verdict are recomputed. The claimed method is the Riemann pipeline in every statement of both
+// sections; "at least as accurate" holds unless the other method is ahead by 2 SE.
+void expect_seed_claims(const std::string& experiment, const std::vector<MetricSpec>& metrics,
+                        const std::vector<std::string>& bullets,
+                        const std::function<std::string(const std::string&)>& scenario_of) {
+  const auto summary = csv(experiment, "summary.csv");
+  int checked = 0;
+  for (const auto& line : bullets) {
+    if (line.rfind("Seed: ", 0) != 0 || line.find(" — ") == std::string::npos) continue;
+    SCOPED_TRACE(line);
+    const MetricSpec* metric = nullptr;
+    std::size_t at = std::string::npos;
+    for (const auto& m : metrics) {
+      const auto k = line.find(" (" + m.label + ": ");
+      if (k != std::string::npos && (at == std::string::npos || k < at)) {
+        metric = &m;
+        at = k;
+      }
+    }
+    ASSERT_NE(metric, nullptr);
+    const std::size_t a_start = at + 2 + metric->label.size() + 2;
+    const std::string first = line.substr(a_start, line.find(" (", a_start) - a_start);
+    const auto vs = line.find(" vs ", a_start) + 4;
+    const std::string second = line.substr(vs, line.find(" (", vs) - vs);
+    const std::string scenario = scenario_of(line);
+    const auto vals = values(summary, scenario, metric->column);
+    const auto find = [&](const std::string& method) {
+      const auto it = std::find_if(vals.begin(), vals.end(),
+                                   [&](const Value& v) { return v.method == method; });
+      EXPECT_NE(it, vals.end()) << method << " in " << scenario;
+      return it == vals.end() ? Value{} : *it;
+    };
+    Value better = find(first), worse = find(second);
+    if (std::abs(worse.v - metric->target) < std::abs(better.v - metric->target)) {
+      std::swap(better, worse);
+    }
+    const bool claimed_first = better.method.find("riemann") != std::string::npos;
+    const std::string& claimed = claimed_first ? better.method : worse.method;
+    ASSERT_NE(claimed.find("riemann"), std::string::npos);
+    const bool at_least = line.find("at least as accurate") != std::string::npos;
+    const std::string verdict =
+        differ(better, worse, metric->target)
+            ? (better.method == claimed ? "holds" : "does not hold")
+        : at_least
+            ? "holds at this trial count (no difference of 2 SE)"
+            : "not settled at " + std::to_string(std::max(better.trials, worse.trials)) + " trials";
+    const std::string tail =
+        " — " + verdict + " (" + metric->label + ": " +
+        comparison(better, worse, metric->target, metric->unit, !metric->is_signed) + ").";
+    EXPECT_EQ(line.substr(line.size() - std::min(line.size(), tail.size())), tail);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0) << experiment;
+}
+
+TEST_F(ReportRendering, SeedStatementsAreRecomputed) {
+  const auto fc = csv("fitter-comparison", "summary.csv");
+  const std::string last = distinct(fc, "scenario").back();
+  expect_seed_claims("fitter-comparison",
+                     {{"median_center_error", "median centre distance", "R", 0.0, false},
+                      {"median_radius_error", "median |R̂ − R|", "R", 0.0, false}},
+                     section("fitter-comparison").bullets,
+                     [&](const std::string&) { return last; });
+  for (const std::string name : {"identification-simulated", "identification-experimental"}) {
+    expect_seed_claims(name,
+                       {{"median_axis_angle_deg", "median STJ direction error", "°", 0.0, false},
+                        {"median_axis_distance", "median STJ position error", "mm", 0.0, false},
+                        {"median_a_error", "median D-H a error", "mm", 0.0, false}},
+                       section(name).bullets, [](const std::string& line) {
+                         const std::size_t from = std::string("Seed: ").size();
+                         return line.substr(from, line.find(':', from) - from);
+                       });
+  }
+}
+
 // ---- noise-arc-sweep ----
 
 TEST_F(ReportRendering, NoiseArcSweepBreakdownsAreCountedFromTheSummary) {
