@@ -769,6 +769,95 @@ TEST_F(ReportRendering, ObservabilityTableIsTheIndicesAndTheGeometricFitsError) 
                 fixed("o4"), fixed("o1"), fixed("o2"), fixed("o3"), fixed("o5"), error});
 }
 
+// Ranks 1..n, tied values sharing the mean of their ranks.
+std::vector<double> mid_ranks(const std::vector<double>& x) {
+  std::vector<double> r(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double below = 0, equal = 0;
+    for (const double y : x) {
+      below += y < x[i];
+      equal += y == x[i];
+    }
+    r[i] = below + (equal + 1.0) / 2.0;
+  }
+  return r;
+}
+
+// Spearman's ρ: Pearson's correlation of the mid-ranks.
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto rx = mid_ranks(x), ry = mid_ranks(y);
+  const double mean = (static_cast<double>(x.size()) + 1.0) / 2.0;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+
+TEST_F(ReportRendering, ObservabilityFindingsAreRecomputed) {
+  const auto summary = csv("observability", "summary.csv");
+  struct Set {
+    std::string name;
+    double o4;
+    Value error;  // svd+geometric3d's median STJ angle error, named by the pose set
+  };
+  std::vector<Set> sets;
+  for (const auto& r : where(csv("observability", "observability.csv"), "jacobian", "plane")) {
+    const auto s =
+        where(where(summary, "scenario", cell(r, "pose_set")), "method", "svd+geometric3d");
+    ASSERT_EQ(s.size(), 1u) << cell(r, "pose_set");
+    sets.push_back({cell(r, "pose_set"),
+                    num(r, "o4"),
+                    {cell(r, "pose_set"), num(s[0], "median_axis_angle_deg"),
+                     num(s[0], "se_median_axis_angle_deg"), num(s[0], "failure_rate"),
+                     static_cast<int>(num(s[0], "trials"))}});
+  }
+  ASSERT_GE(sets.size(), 3u);
+  const Set& max_o4 = *std::max_element(sets.begin(), sets.end(),
+                                        [](const Set& a, const Set& b) { return a.o4 < b.o4; });
+  const Set& min_error = *std::min_element(
+      sets.begin(), sets.end(), [](const Set& a, const Set& b) { return a.error.v < b.error.v; });
+  std::vector<double> o4, error;
+  for (const auto& x : sets) {
+    o4.push_back(x.o4);
+    error.push_back(x.error.v);
+  }
+  EXPECT_EQ(bullet("observability", "Largest O4"),
+            "Largest O4 of the plane Jacobian: " + max_o4.name + " (" + g(max_o4.o4) +
+                "); smallest median STJ angle error: " + min_error.name + " (" +
+                g(min_error.error.v) +
+                "°). Spearman rank correlation of O4 with the axis error "
+                "over the " +
+                std::to_string(sets.size()) + " pose sets: " + g(spearman(o4, error)) +
+                " (−1: a larger O4 always gives a smaller error).");
+  const auto named_set = [&](const std::string& name) {
+    const auto it =
+        std::find_if(sets.begin(), sets.end(), [&](const Set& x) { return x.name == name; });
+    EXPECT_NE(it, sets.end()) << name;
+    return *it;
+  };
+  const Set equal = named_set("equal_41_full"), clustered = named_set("clustered_ends_41");
+  const std::string line = bullet("observability", "Equally spaced vs clustered");
+  const bool equal_better = std::abs(equal.error.v) <= std::abs(clustered.error.v);
+  const std::string expected =
+      "Equally spaced vs clustered at the ends (41 points over the same range): O4 " + g(equal.o4) +
+      " vs " + g(clustered.o4) + ", median axis error " + g(equal.error.v) + "° vs " +
+      g(clustered.error.v) + "°. Axis errors: " +
+      (equal_better ? comparison(equal.error, clustered.error, 0.0, "°", true)
+                    : comparison(clustered.error, equal.error, 0.0, "°", true)) +
+      ". ";
+  EXPECT_EQ(line.substr(0, expected.size()), expected);
+  if (clustered.o4 > equal.o4) {
+    const auto rank =
+        1 + std::count_if(sets.begin(), sets.end(), [&](const Set& x) { return x.o4 > equal.o4; });
+    const std::string end = "Equal spacing ranks " + std::to_string(rank) + " of " +
+                            std::to_string(sets.size()) + " by O4.";
+    EXPECT_EQ(line.substr(line.size() - std::min(line.size(), end.size())), end);
+  }
+}
+
 // ---- axis-methods: the generic summary table ----
 
 // The summary table any study gets (scenario × method, key columns): a column the study does not
