@@ -154,7 +154,15 @@ class ReportRendering : public ::testing::Test {
     out_ = new fs::path(fs::temp_directory_path() /
                         ("arcid_report_rendering_" + std::to_string(::getpid())));
     fs::remove_all(*out_);
+    // Without gnuplot on the PATH the report omits its figures and nothing else: the numbers
+    // under test are the same, and each test case (CTest runs each in its own process) renders
+    // in ~0.1 s instead of the ~5 s that gnuplot takes for the figures.
+    const char* path = std::getenv("PATH");
+    const std::string saved = path ? path : "";
+    ::setenv("PATH", "/nonexistent", 1);
     const auto files = arcid::reports::write_report(kFixture, *out_);
+    ::setenv("PATH", saved.c_str(), 1);
+    EXPECT_FALSE(files.figures);
     report_ = new std::map<std::string, MdSection>(parse_report(read_text(files.markdown)));
   }
   static void TearDownTestSuite() {
