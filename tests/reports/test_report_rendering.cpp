@@ -50,15 +50,11 @@ std::vector<CsvRow> csv(const std::string& experiment, const std::string& file) 
   return rows;
 }
 
-// A cell as a number: strtod reads "nan" and "inf" as the experiments write them.
+// A cell as a number ("nan" and "inf" as the experiments write them; an empty cell is NaN).
 double num(const CsvRow& row, const std::string& column) {
   const auto it = row.find(column);
-  if (it == row.end()) {
-    ADD_FAILURE() << "no column " << column;
-    return std::nan("");
-  }
-  if (it->second.empty()) return std::nan("");
-  return std::strtod(it->second.c_str(), nullptr);
+  return it != row.end() && it->second.empty() ? std::nan("")
+                                               : arcid::test::csv_number(row, column);
 }
 
 std::string cell(const CsvRow& row, const std::string& column) {
@@ -67,6 +63,8 @@ std::string cell(const CsvRow& row, const std::string& column) {
   return it == row.end() ? std::string() : it->second;
 }
 
+// The report's number format, restated rather than called: a test that formatted with the
+// report's own fmt would pass whatever rounding fmt applied.
 std::string g(double v, int digits = 3) {
   if (std::isnan(v)) return "—";
   if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
@@ -396,6 +394,35 @@ struct MetricSpec {
   bool is_signed;
 };
 
+// The metrics each section's findings compare (column, label as printed, unit, target, signed).
+const std::vector<MetricSpec>& fitter_metrics() {
+  static const std::vector<MetricSpec> m{
+      {"failure_rate", "failure rate", "", 0.0, false},
+      {"median_center_error", "median centre distance", "R", 0.0, false},
+      {"median_radius_error", "median |R̂ − R|", "R", 0.0, false},
+      {"q_median_ratio", "median q / 2.366", "", 1.0, false},
+      {"bias_radius_converged", "radius bias (converged trials)", "R", 0.0, true},
+      {"q_mean_ratio_converged", "mean q / 3 (converged trials)", "", 1.0, false},
+      {"mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0, false},
+      {"mse_kcr_b_converged", "MSE/KCR of b (converged trials)", "", 1.0, false},
+      {"mse_kcr_R_converged", "MSE/KCR of R (converged trials)", "", 1.0, false}};
+  return m;
+}
+
+const std::vector<MetricSpec>& identification_metrics() {
+  static const std::vector<MetricSpec> m{
+      {"failure_rate", "failure rate", "", 0.0, false},
+      {"median_axis_angle_deg", "median STJ direction error", "°", 0.0, false},
+      {"median_axis_distance", "median STJ position error", "mm", 0.0, false},
+      {"median_uaj_angle_deg", "median UAJ direction error", "°", 0.0, false},
+      {"median_uaj_distance", "median UAJ position error", "mm", 0.0, false},
+      {"median_a_error", "median D-H a error", "mm", 0.0, false},
+      {"median_uaj_stj_angle_error_deg", "median UAJ–STJ angle error", "°", 0.0, false},
+      {"median_radius_error", "median STJ |R̂ − R|", "mm", 0.0, false},
+      {"q_median_ratio", "median q / 5.348 (STJ circle)", "", 1.0, false}};
+  return m;
+}
+
 // Per scenario and metric: the best method, the set of methods within 2 SE of it, and the
 // comparison with the method farthest from the target, all recomputed from summary.csv; then the
 // opening line that lists the three metrics whose extremes are farthest apart. `prefix` is how
@@ -484,16 +511,7 @@ void expect_metric_findings(const std::string& experiment, const std::vector<Met
 TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
   const auto summary = csv("fitter-comparison", "summary.csv");
   expect_metric_findings(
-      "fitter-comparison",
-      {{"failure_rate", "failure rate", "", 0.0, false},
-       {"median_center_error", "median centre distance", "R", 0.0, false},
-       {"median_radius_error", "median |R̂ − R|", "R", 0.0, false},
-       {"q_median_ratio", "median q / 2.366", "", 1.0, false},
-       {"bias_radius_converged", "radius bias (converged trials)", "R", 0.0, true},
-       {"q_mean_ratio_converged", "mean q / 3 (converged trials)", "", 1.0, false},
-       {"mse_kcr_a_converged", "MSE/KCR of a (converged trials)", "", 1.0, false},
-       {"mse_kcr_b_converged", "MSE/KCR of b (converged trials)", "", 1.0, false},
-       {"mse_kcr_R_converged", "MSE/KCR of R (converged trials)", "", 1.0, false}},
+      "fitter-comparison", fitter_metrics(),
       [&](const std::string& scenario) {
         return "N = " + cell(where(summary, "scenario", scenario).front(), "n_points") + ", ";
       },
@@ -503,17 +521,7 @@ TEST_F(ReportRendering, FitterComparisonMetricFindingsAreRecomputed) {
 TEST_F(ReportRendering, IdentificationMetricFindingsAreRecomputed) {
   for (const std::string name : {"identification-simulated", "identification-experimental"}) {
     expect_metric_findings(
-        name,
-        {{"failure_rate", "failure rate", "", 0.0, false},
-         {"median_axis_angle_deg", "median STJ direction error", "°", 0.0, false},
-         {"median_axis_distance", "median STJ position error", "mm", 0.0, false},
-         {"median_uaj_angle_deg", "median UAJ direction error", "°", 0.0, false},
-         {"median_uaj_distance", "median UAJ position error", "mm", 0.0, false},
-         {"median_a_error", "median D-H a error", "mm", 0.0, false},
-         {"median_uaj_stj_angle_error_deg", "median UAJ–STJ angle error", "°", 0.0, false},
-         {"median_radius_error", "median STJ |R̂ − R|", "mm", 0.0, false},
-         {"q_median_ratio", "median q / 5.348 (STJ circle)", "", 1.0, false}},
-        [](const std::string& scenario) { return scenario + ", "; },
+        name, identification_metrics(), [](const std::string& scenario) { return scenario + ", "; },
         [&](const std::string& start) { return bullet(name, start); });
   }
 }
@@ -577,17 +585,11 @@ void expect_seed_claims(const std::string& experiment, const std::vector<MetricS
 TEST_F(ReportRendering, SeedStatementsAreRecomputed) {
   const auto fc = csv("fitter-comparison", "summary.csv");
   const std::string last = distinct(fc, "scenario").back();
-  expect_seed_claims("fitter-comparison",
-                     {{"median_center_error", "median centre distance", "R", 0.0, false},
-                      {"median_radius_error", "median |R̂ − R|", "R", 0.0, false}},
-                     section("fitter-comparison").bullets,
+  expect_seed_claims("fitter-comparison", fitter_metrics(), section("fitter-comparison").bullets,
                      [&](const std::string&) { return last; });
   for (const std::string name : {"identification-simulated", "identification-experimental"}) {
-    expect_seed_claims(name,
-                       {{"median_axis_angle_deg", "median STJ direction error", "°", 0.0, false},
-                        {"median_axis_distance", "median STJ position error", "mm", 0.0, false},
-                        {"median_a_error", "median D-H a error", "mm", 0.0, false}},
-                       section(name).bullets, [](const std::string& line) {
+    expect_seed_claims(name, identification_metrics(), section(name).bullets,
+                       [](const std::string& line) {
                          const std::size_t from = std::string("Seed: ").size();
                          return line.substr(from, line.find(':', from) - from);
                        });
