@@ -5,6 +5,7 @@
 #include <string>
 
 #include "arcid/experiments/version.hpp"
+#include "arcid/fitters/solver_logging.hpp"
 #include "commands.hpp"
 #include "process_group.hpp"
 
@@ -42,6 +43,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  arcid::quiet_solver_warnings();
   arcid::cli::init_process_group(argc, argv);
   const int rc = run(argc, argv);
   arcid::cli::finalize_process_group();

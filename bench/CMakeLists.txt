@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The suites as a library (arcid::bench), so a consumer can benchmark its own MethodSet.
 arcid_add_module(bench
-  SOURCES arcid_bench.cpp
+  SOURCES arcid_bench.cpp axis_bench.cpp
   PUBLIC_DEPS arcid::fitters
   PRIVATE_DEPS arcid::generators arcid::experiments benchmark::benchmark
                nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 //   circle3/<method>/<N>              every 3D circle fitter (svd plane) on the same arc
 //   identify/ankle                    identify_two_axes on the simulated ankle protocol
 //                                     (66 + 41 points, σ = 0.04 mm, svd + geometric3d)
+//   axis/two-axis/sessions            the 2R fit on realistic circumductions (axis_bench.cpp)
 //   mc/fitter-comparison/threads:<T>  Monte Carlo runner throughput (fits/s), 1, 2 and all threads
 //   call/{direct,descriptor}/20       Kasa on 20 points called directly and through its registry
 //                                     descriptor (a std::function): the cost of a callable `fit`
@@ -53,6 +54,7 @@
 #include "arcid/fitters/two_axis_identification.hpp"
 #include "arcid/generators/ankle_protocol.hpp"
 #include "arcid/generators/arcs.hpp"
+#include "bench_suites.hpp"
 
 namespace {
 
@@ -568,6 +570,7 @@ int run_benchmarks(int argc, char** argv, const MethodSet& methods) {
   register_plane(methods.plane);
   register_circle3(circle3);
   register_identify();
+  register_axis();
   register_mc(methods.circle2);
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

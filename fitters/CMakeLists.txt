@@ -39,5 +39,6 @@ arcid_add_module(fitters
     src/axis/two_axis_fit.cpp
     src/axis/arc.cpp
     src/axis/axis_methods.cpp
+    src/solver_logging.cpp
   PUBLIC_DEPS arcid::core
   PRIVATE_DEPS Ceres::ceres)

@@ -68,10 +68,19 @@ struct ArcStanding {
   std::optional<Comparison> comparison;  // arc vs best, absent when the arc is the best
 };
 
-ArcStanding standing(const Table& s, const std::string& scenario, const Metric& m) {
+// Equal information: the methods given only the digitized point P8, as the arc method is (the
+// arc pipelines and the /P8 variants); the others use their natural information (a foot plate).
+bool uses_only_p8(const std::string& method) {
+  return method.starts_with("arc:") || method.ends_with("/P8");
+}
+
+// Among every method (natural information), or only those of equal information.
+ArcStanding standing(const Table& s, const std::string& scenario, const Metric& m,
+                     bool equal_information = false) {
   const std::vector<MethodValue> v = values(s, scenario, m);
   ArcStanding out;
   for (const MethodValue& x : v) {
+    if (equal_information && !uses_only_p8(x.method)) continue;
     if (x.method == kArc) out.arc = x;
     if (!out.best || x.value < out.best->value ||
         (x.value == out.best->value && x.failure_rate < out.best->failure_rate)) {
@@ -121,6 +130,33 @@ bool factor_figure(const SectionContext& ctx, const Table& s, const std::vector<
   return block > 0 && render_figure(ctx.figures, stem, data.str(), plot.str());
 }
 
+// att and sara agree by construction (docs/axis-methods.md): the note gives their largest
+// difference over the cells, so a table that lists both is not read as two independent results.
+std::string sara_att_note(const Table& s, const Metric& m) {
+  double largest = 0.0;
+  int cells = 0;
+  for (const auto& scenario : s.distinct("scenario")) {
+    std::optional<double> sara, att;
+    for (const MethodValue& x : values(s, scenario, m)) {
+      if (x.method == "sara") sara = x.value;
+      if (x.method == "att") att = x.value;
+    }
+    if (!sara || !att) continue;
+    ++cells;
+    if (*sara == *att) continue;
+    const double d = std::abs(*sara - *att) / std::abs(*sara);
+    if (std::isfinite(d)) largest = std::max(largest, d);
+  }
+  if (cells == 0) return "";
+  std::ostringstream o;
+  o << "att and sara are one estimator: att's rows are sara's multiplied per frame by the "
+       "orthogonal R1ᵀ (the shank's rotation), which changes no residual norm, so both give the "
+       "same axis for any poses, with or without shank motion. Over the "
+    << cells << " cells their median " << m.label << " errors differ by at most " << largest
+    << " (relative).";
+  return o.str();
+}
+
 }  // namespace
 
 void render_axis_methods(const SectionContext& ctx) {
@@ -137,32 +173,45 @@ void render_axis_methods(const SectionContext& ctx) {
 
   // The three-line summary: in how many conditions the arc reference is best, tied or beaten.
   const Metric stj = metric("axis_angle_deg", "STJ direction", "°");
-  int arc_loses = 0, arc_holds = 0;
-  std::string worst;
-  double worst_ratio = 0.0;
-  for (const Cell& c : cells) {
-    const ArcStanding a = standing(s, c.scenario, stj);
-    if (!a.arc) continue;
-    if (!a.comparison || !a.comparison->distinguishable || a.comparison->better.method == kArc) {
-      ++arc_holds;
-      continue;
+  // In how many conditions the arc reference is best or tied, among every method or only those
+  // of equal information, and where it loses most.
+  struct Tally {
+    int holds = 0, loses = 0;
+    std::string worst;
+    double worst_ratio = 0.0;
+    [[nodiscard]] std::string text() const {
+      return std::to_string(holds) + " of " + std::to_string(holds + loses) + " conditions";
     }
-    ++arc_loses;
-    const double ratio = a.arc->value / a.best->value;
-    if (ratio > worst_ratio) {
-      worst_ratio = ratio;
-      worst = describe_cell(c) + " (" + describe(*a.comparison, stj.unit) + ")";
+  };
+  const auto tally_of = [&](bool equal) {
+    Tally t;
+    for (const Cell& c : cells) {
+      const ArcStanding a = standing(s, c.scenario, stj, equal);
+      if (!a.arc) continue;
+      if (!a.comparison || !a.comparison->distinguishable || a.comparison->better.method == kArc) {
+        ++t.holds;
+        continue;
+      }
+      ++t.loses;
+      const double ratio = a.arc->value / a.best->value;
+      if (ratio > t.worst_ratio) {
+        t.worst_ratio = ratio;
+        t.worst = describe_cell(c) + " (" + describe(*a.comparison, stj.unit) + ")";
+      }
     }
-  }
-  const std::string tally =
-      std::to_string(arc_holds) + " of " + std::to_string(arc_holds + arc_loses) + " conditions";
+    return t;
+  };
+  const Tally natural = tally_of(false), equal = tally_of(true);
+  const int arc_loses = natural.loses;
+  const std::string tally = natural.text();
   ctx.summary = {
       "Every axis method sees the same simulated subjects, trials and noise draws; the arc "
-      "method fits the digitized point P8, the marker methods P8 alone (/P8) or a 4-marker "
-      "foot plate (/plate).",
+      "method fits the digitized point P8, the marker methods P8 alone (/P8, equal "
+      "information) or a 4-marker foot plate (/plate, natural information).",
       std::string(kArc) + " is best or indistinguishable from the best on the STJ direction in " +
-          tally + ".",
-      arc_loses > 0 ? "It loses most at " + worst + "."
+          tally + " against every method, and in " + equal.text() +
+          " against the methods given P8 alone.",
+      arc_loses > 0 ? "It loses most at " + natural.worst + "."
                     : "No condition shows it beaten by two standard errors."};
 
   ctx.doc.paragraph(
@@ -218,28 +267,43 @@ void render_axis_methods(const SectionContext& ctx) {
                    "digitized on bone, so the arc method and the /P8 variants do not see it).");
   }
 
-  ctx.doc.heading(3, "Finding: which method is best in each condition");
   const std::vector<Metric> columns{stj, metric("axis_distance", "STJ position", "mm"),
                                     metric("uaj_angle_deg", "UAJ direction", "°"),
                                     metric("a_error", "D-H a", "mm")};
-  std::vector<std::vector<std::string>> rows;
-  for (const Cell& c : cells) {
-    std::vector<std::string> row{describe_cell(c)};
-    for (const Metric& m : columns) row.push_back(verdict(standing(s, c.scenario, m), m.unit));
-    rows.push_back(std::move(row));
+  for (const bool equal : {false, true}) {
+    ctx.doc.heading(3, equal ? "Finding: equal information (P8 only), best method per condition"
+                             : "Finding: natural information, best method per condition");
+    std::vector<std::vector<std::string>> rows;
+    for (const Cell& c : cells) {
+      std::vector<std::string> row{describe_cell(c)};
+      for (const Metric& m : columns) {
+        row.push_back(verdict(standing(s, c.scenario, m, equal), m.unit));
+      }
+      rows.push_back(std::move(row));
+    }
+    ctx.doc.table(
+        {"condition", "STJ direction", "STJ position", "UAJ direction", "D-H a"}, rows,
+        std::string(equal ? "Equal information: only the methods given the digitized point P8 "
+                            "alone, as the arc method is (the arc pipelines and gl, bcls, "
+                            "geometric-axis on /P8)"
+                          : "Natural information: every method with the markers it is designed "
+                            "for (P8 for the arc pipelines and /P8, the 4-marker foot plate for "
+                            "/plate, sara, att, mfha and two-axis)") +
+            ". Per condition: the best method by median error and where the arc reference " + kArc +
+            " stands (ties: under two standard errors of the difference). Full numbers in "
+            "summary.csv.");
   }
-  ctx.doc.table({"condition", "STJ direction", "STJ position", "UAJ direction", "D-H a"}, rows,
-                "Per condition: the best method by median error and where the arc reference " +
-                    std::string(kArc) +
-                    " stands (ties: under two standard errors of the "
-                    "difference). Full numbers in summary.csv.");
+  ctx.doc.paragraph(sara_att_note(s, stj));
   ctx.doc.bullets(
       {"Seed: the arc method is \"simple, accurate and robust\". Simple holds (one point, a "
        "plane and a circle per joint). Accurate and robust " +
        std::string(arc_loses == 0 ? "hold" : "do not hold in general") + ": " + kArc +
        " is best or indistinguishable from the best on the STJ direction in " + tally +
-       (arc_loses > 0 ? " and beaten in " + std::to_string(arc_loses) + "; the table says where."
-                      : ".")});
+       " against every method (natural information" +
+       (arc_loses > 0 ? ", beaten in " + std::to_string(arc_loses) : std::string()) + ") and in " +
+       equal.text() + " against the methods given P8 alone (equal information" +
+       (equal.loses > 0 ? ", beaten in " + std::to_string(equal.loses) : std::string()) +
+       "); the two tables say where."});
   render_summary_table(ctx, s, "axis-methods summary (key columns).");
 }
 

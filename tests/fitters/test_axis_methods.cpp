@@ -18,6 +18,7 @@
 #include "arcid/core/units.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
 #include "arcid/fitters/axis/gl.hpp"
+#include "arcid/fitters/axis/two_axis_fit.hpp"
 #include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/circle3/projected.hpp"
 #include "arcid/fitters/plane/svd.hpp"
@@ -142,6 +143,30 @@ TEST(AxisMethods, TwoAxisRecoversBothAxesFromACombinedMotion) {
   }
 }
 
+// The iteration cap is reported, not passed off as convergence: on noisy data 2 iterations per
+// start cannot meet the tolerances, the default budget does.
+TEST(AxisMethods, TwoAxisSaysWhenItHitsTheIterationCap) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  std::vector<Eigen::Vector2d> angles;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 2 * pi * 2.0 * k / 40;
+    angles.emplace_back(25 * kRadiansPerDegree * std::sin(t),
+                        15 * kRadiansPerDegree * std::sin(1.5 * t + 0.4));
+  }
+  MarkerTrajectories distal = gen::distal_trajectories(scene, angles, true);
+  boost::random::mt19937_64 engine(3);
+  boost::random::normal_distribution<double> normal(0.0, 0.4);
+  for (Eigen::Index i = 0; i < distal.positions.size(); ++i) {
+    distal.positions.data()[i] += normal(engine);
+  }
+  const AxisFit capped = fit_axis_two_axis({.distal = &distal}, {.max_iterations = 2});
+  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
+  ASSERT_TRUE(capped.second.has_value());  // the best estimate so far is still reported
+  const AxisFit full = fit_axis_two_axis({.distal = &distal});
+  EXPECT_EQ(full.summary.status, FitStatus::ok) << full.summary.message;
+  EXPECT_LT(full.summary.iterations, 5 * 500);
+}
+
 TEST(AxisMethods, TwoAxisNeedsBothJointsToMove) {
   const gen::HingeScene scene = gen::ankle_scene();
   const MarkerTrajectories distal =
@@ -208,6 +233,32 @@ TEST(AxisIdentities, MfhaEqualsSaraDirectionForTwoFrames) {
   EXPECT_GT(angle_between_lines(sara.axis.direction, scene.axis.direction), 1e-4);  // noisy
   EXPECT_LE(angle_between_lines(sara.axis.direction, mfha.axis.direction), 1e-12);
   EXPECT_LE((sara.axis.point - mfha.axis.point).norm(), 1e-9 * spread(t));
+}
+
+// att's rows are sara's left-multiplied by R1_kᵀ, an orthogonal matrix per frame: AᵀA, Aᵀb and
+// the singular values are unchanged, so both give the same axis for any poses
+// (docs/axis-methods.md), here with noise on both clusters and a moving shank; only rounding
+// separates them.
+TEST(AxisIdentities, AttEqualsSaraForAnyPoses) {
+  gen::HingeScene scene = gen::ankle_scene();
+  gen::move_proximal(scene);
+  const auto angles = gen::arc_angles(-10 * kRadiansPerDegree, 40 * kRadiansPerDegree, 20);
+  MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
+  MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
+  boost::random::mt19937_64 engine(8);
+  boost::random::normal_distribution<double> normal(0.0, 0.5);
+  for (MarkerTrajectories* t : {&distal, &proximal}) {
+    for (Eigen::Index i = 0; i < t->positions.size(); ++i) t->positions.data()[i] += normal(engine);
+  }
+  const AxisInput input{.distal = &distal, .proximal = &proximal};
+  const AxisFit sara = find_axis_method("sara")->fit(input);
+  const AxisFit att = find_axis_method("att")->fit(input);
+  ASSERT_TRUE(sara.summary.ok());
+  ASSERT_TRUE(att.summary.ok());
+  const Axis3 truth = gen::lab_axis(scene, scene.axis);
+  EXPECT_GT(angle_between_lines(sara.axis.direction, truth.direction), 1e-4);  // noisy
+  EXPECT_LE(angle_between_lines(sara.axis.direction, att.axis.direction), 1e-12);
+  EXPECT_LE((sara.axis.point - att.axis.point).norm(), 1e-9 * spread(distal));
 }
 
 TEST(AxisIdentities, GeometricAxisWithOneMarkerIsGeometric3d) {

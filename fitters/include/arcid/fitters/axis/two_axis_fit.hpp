@@ -4,7 +4,7 @@
 namespace arcid {
 
 struct TwoAxisFitOptions {
-  int max_iterations = 500;
+  int max_iterations = 500;  // per start, screening included; status max_iterations when hit
 };
 
 // The simultaneous two-revolute (2R) fit in the manner of van den Bogert, Smith & Nigg 1994,
@@ -16,14 +16,19 @@ struct TwoAxisFitOptions {
 // Geometry: L1 and L2 (4 each: a direction and a point in the plane normal to its start
 // direction), G (6); the joint angles are free per frame and fixed at 0 at the reference frame,
 // which removes the two angle offsets: 14 − 2 = 12 identifiable geometric parameters. Minimises
-// Σ ‖v̂_mk − v_mk‖² with Ceres Levenberg–Marquardt; the per-frame angles are eliminated in each
-// step by the Schur complement (DENSE_SCHUR), the inner solve of the nested formulation.
+// Σ ‖v̂_mk − v_mk‖² with Ceres Levenberg–Marquardt (analytic derivatives, one residual block per
+// frame, G's rotation a unit quaternion); the per-frame angles are eliminated in each step by the
+// Schur complement (DENSE_SCHUR), the inner solve of the nested formulation. Stops at a relative
+// cost change of 1e-10 (about 2e-4 standard errors on noisy data; never reached early on exact
+// data) or a gradient or step of 1e-14 (normalized).
 //
 // Starts [derived, docs/axis-methods.md]: for a 2R chain a1ᵀ R_k a2 is the same for every frame
 // (R_k the distal rotation in the proximal frame), so vec(a1 a2ᵀ) spans the null space of the
 // rows vec(R_k − R_0)ᵀ when both joints move; its rank-1 factors give both directions, the
 // angles follow in closed form and the axis points by linear least squares. Further starts
-// replace either direction by the sara and the mfha axis; the lowest cost wins. Needs ≥ 3
+// replace either direction by the sara and the mfha axis. Each start runs 20 iterations and the
+// lowest cost goes on to convergence (the 2R cost has local minima, but a start that trails after
+// 20 iterations rarely wins; finishing every start cost 5× as much). Needs ≥ 3
 // non-collinear distal markers and ≥ 9 kept frames; degenerate_input when the motion does not
 // move both joints (the null space is not one-dimensional).
 //
