@@ -7,9 +7,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
-# Ceres logs a warning whenever a trial step's factorization fails (the solver then retries with
-# more damping): thousands of lines in the axis-method studies that say nothing about a result.
-export GLOG_minloglevel=2
 mkdir -p out
 bash scripts/measure_scaling.sh out >/dev/null
 bench=(--benchmark_out=out/bench.json --summary=out/bench.md --report_dir=out/benchmarks)

@@ -323,9 +323,10 @@ Experiment axis_methods_experiment() {
           "new: the arc method against the marker-based axis methods under realistic errors",
           "every axis method on the same subjects and noise: ROM, σ, leakage, shank motion, "
           "soft-tissue artefact, pose count",
-          // two-axis dominates the cost (0.1-4 s per identification on noisy data: its Ceres
-          // iterations often reach their cap), so the default is small; --trials for more
-          30,
+          // ~20 ms of CPU per trial (all methods; two-axis ~14 ms): 300 trials × 20 cells is
+          // about a minute on 2 cores and brings the widest standard errors (the artefact and
+          // shank-motion cells) down by √10 from the former 30
+          300,
           2,
           &run_axis_methods};
 }
