@@ -46,6 +46,21 @@ double point_error(const Axis3& fitted, const Axis3& truth, const Eigen::Vector3
   return (fitted.point - expected).norm();
 }
 
+// An arc of the distal segment with the proximal segment moving, and the proximal markers.
+struct MovingArc {
+  gen::HingeScene scene = gen::ankle_scene();
+  MarkerTrajectories distal, proximal;
+};
+MovingArc moving_arc(double first_deg, double span_deg, int frames) {
+  MovingArc a;
+  gen::move_proximal(a.scene);
+  a.distal = gen::distal_trajectories(
+      a.scene,
+      gen::arc_angles(first_deg * kRadiansPerDegree, span_deg * kRadiansPerDegree, frames));
+  a.proximal = gen::proximal_trajectories(a.scene, frames);
+  return a;
+}
+
 bool is_arc(const AxisMethod& m) { return m.name.starts_with("arc:"); }
 
 struct Case {
@@ -240,11 +255,7 @@ TEST(AxisIdentities, MfhaEqualsSaraDirectionForTwoFrames) {
 // (docs/axis-methods.md), here with noise on both clusters and a moving shank; only rounding
 // separates them.
 TEST(AxisIdentities, AttEqualsSaraForAnyPoses) {
-  gen::HingeScene scene = gen::ankle_scene();
-  gen::move_proximal(scene);
-  const auto angles = gen::arc_angles(-10 * kRadiansPerDegree, 40 * kRadiansPerDegree, 20);
-  MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
-  MarkerTrajectories proximal = gen::proximal_trajectories(scene, 20);
+  auto [scene, distal, proximal] = moving_arc(-10, 40, 20);
   boost::random::mt19937_64 engine(8);
   boost::random::normal_distribution<double> normal(0.0, 0.5);
   for (MarkerTrajectories* t : {&distal, &proximal}) {
@@ -376,11 +387,8 @@ TEST(AxisBadInput, EveryMethodGivesAStatus) {
 }
 
 TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
-  gen::HingeScene scene = gen::ankle_scene();
-  gen::move_proximal(scene);
-  const auto angles = gen::arc_angles(-10 * kRadiansPerDegree, 50 * kRadiansPerDegree, 24);
-  MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
-  MarkerTrajectories proximal = gen::proximal_trajectories(scene, 24);
+  auto [scene, distal, proximal] = moving_arc(-10, 50, 24);
+  const double size = spread(distal);  // before any marker goes missing
   // D1 unseen in frames 3 and 7, P2 unseen in frame 10 (three NaNs = missing, not invalid).
   for (const int f : {3, 7}) distal.positions.col(f * 4 + 1).setConstant(kNaN);
   proximal.positions.col(10 * 4 + 2).setConstant(kNaN);
@@ -392,8 +400,7 @@ TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
     const AxisFit fit = m.fit({.distal = &distal, .proximal = &proximal, .reference = reference});
     ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
     EXPECT_LE(angle_between_lines(fit.axis.direction, truth.direction), kExact);
-    EXPECT_LE(point_error(fit.axis, truth, reference),
-              kExact * spread(gen::distal_trajectories(scene, angles)));
+    EXPECT_LE(point_error(fit.axis, truth, reference), kExact * size);
   }
 }
 
