@@ -18,6 +18,7 @@
 #include "arcid/core/units.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
 #include "arcid/fitters/axis/gl.hpp"
+#include "arcid/fitters/axis/two_axis_fit.hpp"
 #include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/circle3/projected.hpp"
 #include "arcid/fitters/plane/svd.hpp"
@@ -43,6 +44,21 @@ double point_error(const Axis3& fitted, const Axis3& truth, const Eigen::Vector3
   const Eigen::Vector3d d = truth.direction.normalized();
   const Eigen::Vector3d expected = truth.point + d * d.dot(reference - truth.point);
   return (fitted.point - expected).norm();
+}
+
+// An arc of the distal segment with the proximal segment moving, and the proximal markers.
+struct MovingArc {
+  gen::HingeScene scene = gen::ankle_scene();
+  MarkerTrajectories distal, proximal;
+};
+MovingArc moving_arc(double first_deg, double span_deg, int frames) {
+  MovingArc a;
+  gen::move_proximal(a.scene);
+  a.distal = gen::distal_trajectories(
+      a.scene,
+      gen::arc_angles(first_deg * kRadiansPerDegree, span_deg * kRadiansPerDegree, frames));
+  a.proximal = gen::proximal_trajectories(a.scene, frames);
+  return a;
 }
 
 bool is_arc(const AxisMethod& m) { return m.name.starts_with("arc:"); }
@@ -142,6 +158,30 @@ TEST(AxisMethods, TwoAxisRecoversBothAxesFromACombinedMotion) {
   }
 }
 
+// The iteration cap is reported, not passed off as convergence: on noisy data 2 iterations per
+// start cannot meet the tolerances, the default budget does.
+TEST(AxisMethods, TwoAxisSaysWhenItHitsTheIterationCap) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  std::vector<Eigen::Vector2d> angles;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 2 * pi * 2.0 * k / 40;
+    angles.emplace_back(25 * kRadiansPerDegree * std::sin(t),
+                        15 * kRadiansPerDegree * std::sin(1.5 * t + 0.4));
+  }
+  MarkerTrajectories distal = gen::distal_trajectories(scene, angles, true);
+  boost::random::mt19937_64 engine(3);
+  boost::random::normal_distribution<double> normal(0.0, 0.4);
+  for (Eigen::Index i = 0; i < distal.positions.size(); ++i) {
+    distal.positions.data()[i] += normal(engine);
+  }
+  const AxisFit capped = fit_axis_two_axis({.distal = &distal}, {.max_iterations = 2});
+  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
+  ASSERT_TRUE(capped.second.has_value());  // the best estimate so far is still reported
+  const AxisFit full = fit_axis_two_axis({.distal = &distal});
+  EXPECT_EQ(full.summary.status, FitStatus::ok) << full.summary.message;
+  EXPECT_LT(full.summary.iterations, 5 * 500);
+}
+
 TEST(AxisMethods, TwoAxisNeedsBothJointsToMove) {
   const gen::HingeScene scene = gen::ankle_scene();
   const MarkerTrajectories distal =
@@ -208,6 +248,28 @@ TEST(AxisIdentities, MfhaEqualsSaraDirectionForTwoFrames) {
   EXPECT_GT(angle_between_lines(sara.axis.direction, scene.axis.direction), 1e-4);  // noisy
   EXPECT_LE(angle_between_lines(sara.axis.direction, mfha.axis.direction), 1e-12);
   EXPECT_LE((sara.axis.point - mfha.axis.point).norm(), 1e-9 * spread(t));
+}
+
+// att's rows are sara's left-multiplied by R1_kᵀ, an orthogonal matrix per frame: AᵀA, Aᵀb and
+// the singular values are unchanged, so both give the same axis for any poses
+// (docs/axis-methods.md), here with noise on both clusters and a moving shank; only rounding
+// separates them.
+TEST(AxisIdentities, AttEqualsSaraForAnyPoses) {
+  auto [scene, distal, proximal] = moving_arc(-10, 40, 20);
+  boost::random::mt19937_64 engine(8);
+  boost::random::normal_distribution<double> normal(0.0, 0.5);
+  for (MarkerTrajectories* t : {&distal, &proximal}) {
+    for (Eigen::Index i = 0; i < t->positions.size(); ++i) t->positions.data()[i] += normal(engine);
+  }
+  const AxisInput input{.distal = &distal, .proximal = &proximal};
+  const AxisFit sara = find_axis_method("sara")->fit(input);
+  const AxisFit att = find_axis_method("att")->fit(input);
+  ASSERT_TRUE(sara.summary.ok());
+  ASSERT_TRUE(att.summary.ok());
+  const Axis3 truth = gen::lab_axis(scene, scene.axis);
+  EXPECT_GT(angle_between_lines(sara.axis.direction, truth.direction), 1e-4);  // noisy
+  EXPECT_LE(angle_between_lines(sara.axis.direction, att.axis.direction), 1e-12);
+  EXPECT_LE((sara.axis.point - att.axis.point).norm(), 1e-9 * spread(distal));
 }
 
 TEST(AxisIdentities, GeometricAxisWithOneMarkerIsGeometric3d) {
@@ -325,11 +387,8 @@ TEST(AxisBadInput, EveryMethodGivesAStatus) {
 }
 
 TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
-  gen::HingeScene scene = gen::ankle_scene();
-  gen::move_proximal(scene);
-  const auto angles = gen::arc_angles(-10 * kRadiansPerDegree, 50 * kRadiansPerDegree, 24);
-  MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
-  MarkerTrajectories proximal = gen::proximal_trajectories(scene, 24);
+  auto [scene, distal, proximal] = moving_arc(-10, 50, 24);
+  const double size = spread(distal);  // before any marker goes missing
   // D1 unseen in frames 3 and 7, P2 unseen in frame 10 (three NaNs = missing, not invalid).
   for (const int f : {3, 7}) distal.positions.col(f * 4 + 1).setConstant(kNaN);
   proximal.positions.col(10 * 4 + 2).setConstant(kNaN);
@@ -341,8 +400,7 @@ TEST(AxisBadInput, MissingMarkersDropFramesForPoseMethodsOnly) {
     const AxisFit fit = m.fit({.distal = &distal, .proximal = &proximal, .reference = reference});
     ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
     EXPECT_LE(angle_between_lines(fit.axis.direction, truth.direction), kExact);
-    EXPECT_LE(point_error(fit.axis, truth, reference),
-              kExact * spread(gen::distal_trajectories(scene, angles)));
+    EXPECT_LE(point_error(fit.axis, truth, reference), kExact * size);
   }
 }
 
