@@ -1,8 +1,6 @@
 #include "arcid/fitters/circle3/geometric3d.hpp"
 
-#include <ceres/ceres.h>
-#include <ceres/sphere_manifold.h>
-
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -10,79 +8,233 @@
 
 #include "../iteration.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
-#include "arcid/fitters/circle3/projected.hpp"
 #include "run_circle3_fit.hpp"
 
 namespace arcid {
 namespace {
 
-// Residuals (h, ρ − R) of one normalized point; parameters c (3), n (3, unit), R (1).
-class CircleDistance final : public ceres::SizedCostFunction<2, 3, 3, 1> {
- public:
-  explicit CircleDistance(const Eigen::Vector3d& point) : point_(point) {}
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const Eigen::Map<const Eigen::Vector3d> c(parameters[0]);
-    const Eigen::Map<const Eigen::Vector3d> n(parameters[1]);
-    const double r = parameters[2][0];
-    const Eigen::Vector3d w = point_ - c;
-    const double h = n.dot(w);
-    const Eigen::Vector3d radial = w - h * n;
-    const double rho = radial.norm();
-    residuals[0] = h;
-    residuals[1] = rho - r;
-    if (jacobians == nullptr) return true;
-    // A point on the axis (ρ = 0) has no radial direction: the ρ derivatives are taken as 0
-    // there (a measure-zero event for measured data; the h row still constrains the fit).
-    const Eigen::Vector3d u = rho > 0.0 ? Eigen::Vector3d(radial / rho) : Eigen::Vector3d::Zero();
-    if (jacobians[0] != nullptr) {  // ∂/∂c (row-major 2×3)
-      Eigen::Map<Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> J(jacobians[0]);
-      J.row(0) = -n.transpose();
-      J.row(1) = -u.transpose();  // ∂ρ/∂c = −(I − n nᵀ)ᵀu = −u, as u ⊥ n
-    }
-    if (jacobians[1] != nullptr) {  // ∂/∂n in the ambient space; the manifold projects it
-      Eigen::Map<Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> J(jacobians[1]);
-      J.row(0) = w.transpose();
-      J.row(1) = -h * u.transpose();  // ∂ρ/∂n = −(h I + n wᵀ)ᵀu = −h u, as u ⊥ n
-    }
-    if (jacobians[2] != nullptr) {
-      jacobians[2][0] = 0.0;
-      jacobians[2][1] = -1.0;
-    }
-    return true;
-  }
-
- private:
-  Eigen::Vector3d point_;
+// The circle (c, n, R) in normalized coordinates, with the frame (e₁, e₂, n) its steps are taken
+// in: δ = (α, β, γ, a, b, δR) moves the centre by α e₁ + β e₂ + γ n, turns the normal to
+// (n + a e₁ + b e₂)/‖·‖ (two tangent degrees of freedom: no gauge) and adds δR to R.
+struct Circle3State {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::UnitZ();
+  double r = 0;
 };
 
-// Stopping tolerances on normalized data (all quantities O(1)): relative cost change 1e-15 and a
-// max-norm gradient 1e-14 are at the rounding level of a sum of O(n) unit-size squares, so the
-// minimum is located as well as doubles allow; the parameter tolerance likewise.
-constexpr double kFunctionTolerance = 1e-15;
-constexpr double kGradientTolerance = 1e-14;
-constexpr double kParameterTolerance = 1e-14;
+// Everything one pass over the points gives at a state. With d_i = q_i − c in the frame,
+// (x_i, y_i, h_i), ρ_i = √(x_i² + y_i²), (u_i, v_i) = (x_i, y_i)/ρ_i and e_i = ρ_i − R, the
+// two residuals (h_i, e_i) have the Jacobian rows
+//   ∂h_i/∂δ = (0, 0, −1, x_i, y_i, 0),   ∂e_i/∂δ = (−u_i, −v_i, 0, −h_i u_i, −h_i v_i, −1)
+// (the normal's turn changes h by a x + b y and ρ by −h (a u + b v), as (u, v, 0) ⊥ n), so JᵀJ
+// and Jᵀr are sums of products of these per-point quantities: no 2n×6 Jacobian. A point on the
+// axis (ρ_i = 0) has no radial direction and gets u_i = v_i = 0, a subgradient of ρ_i.
+//
+// The pass also gives the second-order part Σ h_i ∇²h_i + e_i ∇²e_i of the Hessian of F/2, in
+// closed form from the exact h(δ) = ((h − γ) + a(x − α) + b(y − β))/√(1 + a² + b²) and
+// ρ(δ)² = |d(δ)|² − h(δ)². Gauss–Newton without it converges only linearly here, at a rate near
+// 1 on noisy arcs (measured 0.83 per iteration on the benchmark's 60° arc, σ = 0.06 R, > 100
+// iterations): the tilt of the plane about the arc's tangent is fixed only by the sagitta, and
+// the normal's own curvature (∂²h/∂a² = −h) is of the same size as JᵀJ along it. With the full
+// Hessian the iteration is Newton's, quadratic near the minimum.
+struct Circle3Pass {
+  double cost = 0;                      // F = Σ h_i² + e_i²
+  Matrix6d jtj = Matrix6d::Identity();  // JᵀJ / n (positive semi-definite: the damping's scale)
+  Matrix6d hessian = Matrix6d::Identity();  // (JᵀJ + Σ r ∇²r) / n = ∇²(F/2n)
+  Vector6d jtr = Vector6d::Zero();          // Jᵀr / n = ∇(F/2n)
+  Eigen::Vector3d e1, e2;                   // the frame of the next step
+};
 
-// Σ dist² of the normalized points (centroid 0) to their best straight line in space: the scatter
-// Σ q qᵀ minus its largest eigenvalue.
-double best_line_cost(const Eigen::Matrix3Xd& q) {
-  const Eigen::Matrix3d scatter = q * q.transpose();
+Circle3Pass circle3_pass(Points3 points, const Normalization3& norm, const Circle3State& s) {
+  Circle3Pass pass;
+  pass.e1 = s.n.unitOrthogonal();
+  pass.e2 = s.n.cross(pass.e1);
+  const double inv_scale = 1.0 / norm.scale;
+  double su = 0, sv = 0, suu = 0, suv = 0, svv = 0;          // radial directions
+  double shuu = 0, shuv = 0, shvv = 0;                       // centre × turn, ρ rows
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;          // turn, h rows
+  double shhuu = 0, shhuv = 0, shhvv = 0, shu = 0, shv = 0;  // turn, ρ rows
+  double sh = 0, shh = 0, sue = 0, sve = 0, se = 0, see = 0;
+  // Σ e ∇²ρ, with w = e/ρ: ∇²ρ = (∇²(ρ²)/2 − ∇ρ∇ρᵀ)/ρ.
+  double w_cc11 = 0, w_cc12 = 0, w_cc22 = 0;  // centre × centre
+  double w_ct11 = 0, w_ct12 = 0, w_ct22 = 0;  // centre (α, β) × turn (a, b); (β, a) = (α, b)
+  double w_tt11 = 0, w_tt12 = 0, w_tt22 = 0;  // turn × turn
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector3d d = (points.col(i) - norm.centroid) * inv_scale - s.c;
+    const double x = pass.e1.dot(d), y = pass.e2.dot(d), h = s.n.dot(d);
+    const double rho = std::sqrt(x * x + y * y);  // no overflow: |d| ≲ 1e12 (runaway bound)
+    const double inv_rho = rho > 0.0 ? 1.0 / rho : 0.0;
+    const double u = x * inv_rho, v = y * inv_rho, e = rho - s.r;
+    const double hu = h * u, hv = h * v;
+    su += u;
+    sv += v;
+    suu += u * u;
+    suv += u * v;
+    svv += v * v;
+    shuu += hu * u;
+    shuv += hu * v;
+    shvv += hv * v;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    syy += y * y;
+    shhuu += hu * hu;
+    shhuv += hu * hv;
+    shhvv += hv * hv;
+    shu += hu;
+    shv += hv;
+    sh += h;
+    shh += h * h;
+    sue += u * e;
+    sve += v * e;
+    se += e;
+    see += e * e;
+    const double w = e * inv_rho, wh = w * h, whh = wh * h, erho = e * rho;
+    w_cc11 += w * (1.0 - u * u);
+    w_cc12 -= w * u * v;
+    w_cc22 += w * (1.0 - v * v);
+    w_ct11 += wh * (1.0 - u * u);
+    w_ct12 -= wh * u * v;
+    w_ct22 += wh * (1.0 - v * v);
+    w_tt11 += whh * (1.0 - u * u) - erho * u * u;
+    w_tt12 -= (whh + erho) * u * v;
+    w_tt22 += whh * (1.0 - v * v) - erho * v * v;
+  }
+  const auto count = static_cast<double>(points.cols());
+  pass.cost = shh + see;
+  // Order (α, β, γ, a, b, R).
+  pass.jtj << suu, suv, 0, shuu, shuv, su,             //
+      suv, svv, 0, shuv, shvv, sv,                     //
+      0, 0, count, -sx, -sy, 0,                        //
+      shuu, shuv, -sx, sxx + shhuu, sxy + shhuv, shu,  //
+      shuv, shvv, -sy, sxy + shhuv, syy + shhvv, shv,  //
+      su, sv, 0, shu, shv, count;
+  // Σ h ∇²h: ∂²h/∂a² = ∂²h/∂b² = −h, ∂²h/∂a∂α = ∂²h/∂b∂β = −1; plus Σ e ∇²e (γ × turn: Σ e u,
+  // Σ e v).
+  Matrix6d second = Matrix6d::Zero();
+  second(0, 0) = w_cc11;
+  second(0, 1) = w_cc12;
+  second(1, 1) = w_cc22;
+  second(0, 3) = w_ct11 - sh;
+  second(0, 4) = w_ct12;
+  second(1, 3) = w_ct12;
+  second(1, 4) = w_ct22 - sh;
+  second(2, 3) = sue;
+  second(2, 4) = sve;
+  second(3, 3) = w_tt11 - shh;
+  second(3, 4) = w_tt12;
+  second(4, 4) = w_tt22 - shh;
+  pass.jtj /= count;
+  pass.hessian = pass.jtj + second.selfadjointView<Eigen::Upper>().toDenseMatrix() / count;
+  // ∂F/2∂a = Σ h x − h u e = Σ h u (ρ − e) = R Σ h u, and likewise for b.
+  pass.jtr << -sue, -sve, -sh, s.r * shu, s.r * shv, -se;
+  pass.jtr /= count;
+  return pass;
+}
+
+Circle3State step(const Circle3State& s, const Circle3Pass& at, const Vector6d& delta) {
+  Circle3State t;
+  t.c = s.c + delta[0] * at.e1 + delta[1] * at.e2 + delta[2] * s.n;
+  t.n = (s.n + delta[3] * at.e1 + delta[4] * at.e2).normalized();
+  t.r = s.r + delta[5];
+  return t;
+}
+
+// The gradient's components in units of length: the normal's (a, b) are turns, whose gradient
+// R Σ h u carries one more length than the centre's and radius's; dividing by max(1, R) makes
+// its rounding floor (~ε·R² for a large circle) comparable to theirs (~ε·R).
+double gradient_size(const Vector6d& jtr, double r) {
+  const double turn_scale = 1.0 / std::max(1.0, std::abs(r));
+  return std::max({jtr.head<3>().cwiseAbs().maxCoeff(), std::abs(jtr[5]),
+                   std::abs(jtr[3]) * turn_scale, std::abs(jtr[4]) * turn_scale});
+}
+
+// As lm's default in 2D (Circle2LmOptions::gradient_tolerance): ~4500 ulps above the gradient's
+// rounding floor, so reachable, and the minimum is then located to ~tolerance / (smallest
+// eigenvalue of JᵀJ/n). Where it is out of reach, the LM damping ends the fit once no step can
+// decrease F at the rounding level.
+constexpr double kGradientTolerance = 1e-12;
+// Initial LM damping on the Jacobi-scaled normal matrix (unit diagonal), as lm's in 2D.
+constexpr double kInitialLambda = 0.01;
+
+enum class Outcome { gradient, no_descent, cap, runaway };
+
+struct Solution {
+  Circle3State state;
+  double cost = 0;
+  int iterations = 0;
+  Outcome outcome = Outcome::cap;
+};
+
+// Levenberg–Marquardt on (c, n, R) from `start`: each trial is one pass (its pass is the next
+// iteration's if accepted). The normal matrix is solved Jacobi-scaled, (D⁻¹AD⁻¹ + λI)D δ = −D⁻¹g
+// with D = diag(A)^½, which makes λ independent of the parameters' units (the turns' column
+// grows like R). Normal equations, not QR: the step's accuracy only sets the speed of
+// convergence; the minimum is fixed by the gradient test, whose sums are formed from the
+// residuals directly.
+Solution solve_lm(Points3 points, const Normalization3& norm, const Circle3State& start,
+                  int max_iterations) {
+  Solution sol;
+  sol.state = start;
+  Circle3Pass pass = circle3_pass(points, norm, start);
+  const auto n = static_cast<double>(points.cols());
+  detail::LmDamping damping(kInitialLambda);
+  using Trial = detail::LmDamping::Trial;
+  const auto trial_step = [&](double lambda) {
+    const Vector6d d = pass.jtj.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    Matrix6d a = d.asDiagonal() * pass.hessian * d.asDiagonal();
+    a.diagonal().array() += lambda;
+    const Eigen::LLT<Matrix6d> llt(a);
+    if (llt.info() != Eigen::Success) return Trial::rejected;
+    const Vector6d delta = d.asDiagonal() * llt.solve(-(d.asDiagonal() * pass.jtr));
+    const Circle3State trial = step(sol.state, pass, delta);
+    if (!(trial.r > 0.0) || !trial.c.allFinite() || !trial.n.allFinite()) return Trial::rejected;
+    const Circle3Pass trial_pass = circle3_pass(points, norm, trial);
+    const double predicted = -n * (2.0 * pass.jtr.dot(delta) + delta.dot(pass.hessian * delta));
+    const Trial verdict = detail::judge_lm_trial(
+        trial_pass.cost, pass.cost, predicted, gradient_size(trial_pass.jtr, trial.r),
+        gradient_size(pass.jtr, sol.state.r), n, std::max(1.0, sol.state.r));
+    if (verdict == Trial::accepted) {
+      sol.state = trial;
+      pass = trial_pass;
+    }
+    return verdict;
+  };
+  const auto finish = [&](Outcome outcome) {
+    sol.cost = pass.cost;
+    sol.outcome = outcome;
+    return sol;
+  };
+  while (
+      !(gradient_size(pass.jtr, sol.state.r) <= kGradientTolerance * std::max(1.0, sol.state.r))) {
+    if (sol.iterations == max_iterations) return finish(Outcome::cap);
+    ++sol.iterations;
+    if (!damping.iterate(trial_step)) return finish(Outcome::no_descent);
+    if (!(sol.state.r <= detail::kMaxNormalizedRadius3 &&
+          sol.state.c.norm() <= 2.0 * detail::kMaxNormalizedRadius3)) {
+      return finish(Outcome::runaway);
+    }
+  }
+  return finish(Outcome::gradient);
+}
+
+// Σ dist² of the normalized points (centroid 0) to their best straight line in space: the
+// scatter Σ q qᵀ minus its largest eigenvalue. One pass, no copy of the points.
+double best_line_cost(Points3 points, const Normalization3& norm) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  const double inv_scale = 1.0 / norm.scale;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector3d q = (points.col(i) - norm.centroid) * inv_scale;
+    scatter.selfadjointView<Eigen::Lower>().rankUpdate(q);
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter, Eigen::EigenvaluesOnly);
   return eig.eigenvalues()[0] + eig.eigenvalues()[1];
 }
 
 Circle2Fit chernov_lesort_start(Points2 points) { return fit_circle_chernov_lesort(points); }
-
-struct Solution {
-  Eigen::Vector3d c, n;
-  double r = 0;
-  ceres::Solver::Summary summary;
-  [[nodiscard]] double cost() const { return 2.0 * summary.final_cost; }  // Ceres: ½Σr²
-  [[nodiscard]] bool usable() const {
-    return summary.IsSolutionUsable() && summary.termination_type != ceres::FAILURE;
-  }
-};
 
 }  // namespace
 
@@ -90,32 +242,13 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
   return detail::run_circle3_fit(points, options, [&options](const detail::Circle3KernelInput& in) {
     Circle3Fit fit;
     const Normalization3& norm = in.normalization;
-    const Eigen::Matrix3Xd q = norm.apply(in.points);
-    // The start is projected:<start> with the same plane method (which refits the plane:
-    // deterministic, and cheap next to the iteration).
+    // The start is projected:<start> on the plane the prologue fitted (options.plane_fit).
     const auto solve = [&](const Circle2FitFn& start_fit, Solution& s) -> FitSummary {
-      const Circle3Fit start =
-          fit_circle3_projected(in.points, start_fit, {.plane_fit = options.plane_fit});
+      const Circle3Fit start = detail::project_and_fit_circle2(in, start_fit);
       if (!start.summary.output_written) return start.summary;
-      s.c = (start.circle.center - norm.centroid) / norm.scale;
-      s.n = start.circle.normal.normalized();
-      s.r = start.circle.radius / norm.scale;
-      ceres::Problem problem;
-      for (Eigen::Index i = 0; i < q.cols(); ++i) {
-        problem.AddResidualBlock(new CircleDistance(q.col(i)), nullptr, s.c.data(), s.n.data(),
-                                 &s.r);
-      }
-      problem.SetManifold(s.n.data(), new ceres::SphereManifold<3>());
-      ceres::Solver::Options solver;
-      solver.linear_solver_type = ceres::DENSE_QR;
-      solver.max_num_iterations = options.max_iterations;
-      solver.function_tolerance = kFunctionTolerance;
-      solver.gradient_tolerance = kGradientTolerance;
-      solver.parameter_tolerance = kParameterTolerance;
-      solver.logging_type = ceres::SILENT;
-      solver.minimizer_progress_to_stdout = false;
-      solver.num_threads = 1;
-      ceres::Solve(solver, &problem, &s.summary);
+      const Circle3State from{(start.circle.center - norm.centroid) / norm.scale,
+                              start.circle.normal.normalized(), start.circle.radius / norm.scale};
+      s = solve_lm(in.points, norm, from, options.max_iterations);
       return start.summary;
     };
     Solution best;
@@ -126,39 +259,44 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
     }
     // As in 2D (circle2/geometric.hpp, no_better_than_line): from a start on the wrong side
     // of a flat sample (Chernov's W example) the iteration runs away towards the best line,
-    // with F decreasing to the line's cost; Ceres then stops on its function tolerance at a
-    // huge circle. A result no better than the line is retried once from the Chernov–Lesort
-    // fit in the plane, which reaches the other side; if that is no better either, the
-    // points are line-like and no finite circle is reported.
-    const double line_cost = best_line_cost(q);
-    const auto line_like = [&](const Solution& s) { return !(s.cost() < line_cost); };
-    int iterations = std::max(0, static_cast<int>(best.summary.iterations.size()) - 1);
-    if (best.usable() && line_like(best)) {
+    // with F decreasing to the line's cost. A result no better than the line is retried once
+    // from the Chernov–Lesort fit in the plane, which reaches the other side; if that is no
+    // better either, the points are line-like and no finite circle is reported.
+    const double line_cost = best_line_cost(in.points, norm);
+    const auto line_like = [&](const Solution& s) {
+      return s.outcome == Outcome::runaway || !(s.cost < line_cost);
+    };
+    int iterations = best.iterations;
+    if (line_like(best)) {
       Solution retry;
-      if (solve(&chernov_lesort_start, retry).output_written && retry.usable()) {
-        iterations += std::max(0, static_cast<int>(retry.summary.iterations.size()) - 1);
-        if (retry.cost() < best.cost()) best = retry;
+      if (solve(&chernov_lesort_start, retry).output_written) {
+        iterations += retry.iterations;
+        if (!line_like(retry)) best = retry;
       }
-    }
-    if (!best.usable()) {
-      fit.summary = fit_failure(FitStatus::numerical_failure, "Ceres failed", iterations);
-      return fit;
     }
     if (line_like(best)) {
       fit.summary = detail::runaway_to_line(iterations);
       return fit;
     }
-    const Eigen::Vector3d n = best.n.normalized();
-    const Eigen::Vector3d center = norm.unapply(best.c);
+    const Eigen::Vector3d n = best.state.n;
+    const Eigen::Vector3d center = norm.unapply(best.state.c);
     fit.plane = canonical_plane(n, n.dot(center));
     fit.circle.center = center;
     fit.circle.normal = fit.plane.normal;
-    fit.circle.radius = std::abs(best.r) * norm.scale;
-    fit.summary =
-        best.summary.termination_type == ceres::CONVERGENCE
-            ? fit_success("converged (Ceres LM, orthogonal distances)", iterations, best.cost())
-            : fit_success("iteration limit reached", iterations, best.cost(),
-                          FitStatus::max_iterations);
+    fit.circle.radius = best.state.r * norm.scale;
+    switch (best.outcome) {
+      case Outcome::gradient:
+        fit.summary = fit_success("converged (gradient)", iterations, best.cost);
+        break;
+      case Outcome::no_descent:
+        fit.summary =
+            fit_success("converged (no step decreases F in floating point)", iterations, best.cost);
+        break;
+      case Outcome::cap:
+      case Outcome::runaway:  // not reached: a runaway is line-like
+        fit.summary = fit_success("iteration limit reached", iterations, best.cost,
+                                  FitStatus::max_iterations);
+    }
     return fit;
   });
 }

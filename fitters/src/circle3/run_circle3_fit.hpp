@@ -32,6 +32,11 @@ struct Circle3KernelInput {
   Normalization3 normalization;
 };
 
+// The projected fit's kernel (projected.cpp): the points in coordinates of `in.plane`, fitted by
+// `circle2_fit` (nullptr: hyper), the circle mapped back. geometric3d starts from it on the plane
+// its prologue has already fitted.
+Circle3Fit project_and_fit_circle2(const Circle3KernelInput& in, const Circle2FitFn& circle2_fit);
+
 // `options.validate()` first (options out of range give invalid_options before the points are
 // read); the plane is fitted with `options.plane_fit`.
 template <typename Options, typename Kernel>
