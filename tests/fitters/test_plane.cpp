@@ -3,14 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
+#include "arcid/core/lines.hpp"
 #include "arcid/fitters/observability.hpp"
 #include "arcid/fitters/plane/lm.hpp"
+#include "arcid/fitters/plane/svd.hpp"
 #include "arcid/fitters/plane/tsvd_gn.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
@@ -153,6 +157,63 @@ TEST(PlaneIdentification, ColumnScalingDoesNotChangeTheSolution) {
 TEST(PlaneIdentification, ClosedFormFitsBuildNoJacobian) {
   EXPECT_EQ(find_plane_method("svd")->fit(noisy_arc(1)).jacobian_rank, 0);
   EXPECT_EQ(find_plane_method("lm")->fit(noisy_arc(1)).jacobian_rank, 3);
+}
+
+// The svd plane's fast route (eigenvectors of the 3×3 scatter, one pass) against the accurate
+// one (SVD of the centred 3×n data, computed here in full): on well-posed arcs in space the fast
+// route runs and the normals agree to 1e-12 rad (the route's own error bound) and the offsets to
+// 1e-12 of the spread; on clouds whose normal is ill-determined the SVD runs.
+constexpr double kRouteAgreement = 1e-12;
+
+Eigen::Vector3d svd_normal(const Eigen::Matrix3Xd& p) {
+  const Eigen::Vector3d m = p.rowwise().mean();
+  const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(p.colwise() - m, Eigen::ComputeFullU);
+  return svd.matrixU().col(2);
+}
+
+TEST(PlaneSvdRoutes, ScatterRouteAgreesWithTheSvdOfTheData) {
+  const std::uint64_t seed = test::seed_for("ScatterRoute");
+  boost::random::mt19937_64 engine(seed);
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const Circle3 c = test::random_circle3(engine);
+    const double span = (60.0 + 300.0 * unit(engine)) * std::numbers::pi / 180.0;
+    const double sigma = c.radius * std::pow(10.0, -4.0 + 2.8 * unit(engine));  // ≤ 0.063 R
+    const int n = static_cast<int>(std::pow(10.0, 1.0 + 3.0 * unit(engine)));   // 10 to 10⁴
+    const Eigen::Matrix3Xd p =
+        test::add_noise(test::arc3_points(c, unit(engine), span, n), sigma, seed + trial);
+    SCOPED_TRACE("seed " + std::to_string(seed) + " trial " + std::to_string(trial));
+    const PlaneFit fit = fit_plane_svd(p);
+    ASSERT_EQ(fit.summary.status, FitStatus::ok);
+    EXPECT_EQ(fit.summary.message, "closed form (eigenvectors of the centred scatter)");
+    const Eigen::Vector3d reference = svd_normal(p);
+    EXPECT_LE(angle_between_lines(fit.plane.normal, reference), kRouteAgreement);
+    const double spread = (p.colwise() - p.rowwise().mean()).norm() / std::sqrt(n);
+    const double offset = std::abs(reference.dot(p.rowwise().mean()));
+    EXPECT_NEAR(fit.plane.offset, offset, kRouteAgreement * (spread + offset));
+  }
+}
+
+TEST(PlaneSvdRoutes, IllDeterminedNormalsTakeTheSvd) {
+  boost::random::mt19937_64 engine(test::seed_for("ScatterRouteHard"));
+  boost::random::uniform_real_distribution<double> u(-1.0, 1.0);
+  // A nearly collinear cloud (width 1e-6 of its length), and a rod of round cross-section
+  // (width 0.1, 16 points per ring: the two smallest eigenvalues equal, no normal at all).
+  Eigen::Matrix3Xd thin(3, 50), rod(3, 64);
+  for (int i = 0; i < 50; ++i) {
+    thin.col(i) = Eigen::Vector3d(u(engine), 1e-6 * u(engine), 1e-6 * u(engine));
+  }
+  for (int i = 0; i < 64; ++i) {
+    const double t = 2.0 * std::numbers::pi * (i % 16) / 16.0;
+    rod.col(i) = Eigen::Vector3d(i / 16 - 1.5, 0.1 * std::cos(t), 0.1 * std::sin(t));
+  }
+  const PlaneFit thin_fit = fit_plane_svd(thin);
+  ASSERT_EQ(thin_fit.summary.status, FitStatus::ok) << thin_fit.summary.message;
+  EXPECT_EQ(thin_fit.summary.message, "closed form (SVD of the centred data)");
+  EXPECT_LE(angle_between_lines(thin_fit.plane.normal, svd_normal(thin)), kRouteAgreement);
+  const PlaneFit rod_fit = fit_plane_svd(rod);
+  ASSERT_EQ(rod_fit.summary.status, FitStatus::ok) << rod_fit.summary.message;
+  EXPECT_EQ(rod_fit.summary.message, "closed form (SVD of the centred data)");
 }
 
 }  // namespace

@@ -54,4 +54,22 @@ PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
   return k;
 }
 
+PlaneFit plane_from_kernel(const PlaneKernelResult& k, const Normalization3& norm) {
+  PlaneFit out;
+  out.jacobian_rank = k.jacobian_rank;
+  const double g = k.abcd.head<3>().norm();
+  if (!k.summary.output_written || !k.abcd.allFinite() || !(g > 0.0)) {
+    out.summary = k.summary.output_written
+                      ? fit_failure(FitStatus::numerical_failure, "plane normal vanished",
+                                    k.summary.iterations)
+                      : k.summary;
+    return out;
+  }
+  // n·(x − m)/s = −D/g  ⇔  n·x = n·m − s·D/g.
+  const Eigen::Vector3d n = k.abcd.head<3>() / g;
+  out.plane = canonical_plane(n, n.dot(norm.centroid) - norm.scale * k.abcd[3] / g);
+  out.summary = k.summary;
+  return out;
+}
+
 }  // namespace arcid::detail

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SVD>
+#include <optional>
 #include <string_view>
 
 #include "arcid/core/normalize.hpp"
@@ -67,10 +68,23 @@ PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
                                          std::string_view converged_message, int iterations,
                                          double cost, const ObservabilityOptions& jacobian);
 
+// The plane fit in the input frame from a kernel's result in normalized coordinates.
+PlaneFit plane_from_kernel(const PlaneKernelResult& k, const Normalization3& norm);
+
+// A kernel that needs no NormalizedCloud: given the points and their normalization (after the
+// coincidence check), it returns a result or, when it cannot vouch for one, nothing, and the
+// cloud is built for `kernel`. The default never does.
+struct NoFastPath {
+  std::optional<PlaneKernelResult> operator()(Points3, const Normalization3&) const {
+    return std::nullopt;
+  }
+};
+
 // `options.validate()` first: options out of range give invalid_options before the points are
 // read.
-template <typename Options, typename Kernel>
-PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel) {
+template <typename Options, typename Kernel, typename FastPath = NoFastPath>
+PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel,
+                       FastPath&& fast_path = {}) {
   PlaneFit out;
   if (const OptionsError bad = options.validate()) {
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
@@ -80,10 +94,14 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel) 
     out.summary = *bad;
     return out;
   }
-  const Normalization3 norm = compute_normalization<3>(points);
-  if (points_coincide(norm.scale, points.cwiseAbs().maxCoeff())) {
+  const PointScan<3> scan = scan_points<3>(points);
+  const Normalization3& norm = scan.normalization;
+  if (points_coincide(norm.scale, scan.max_abs_coordinate)) {
     out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");
     return out;
+  }
+  if (const std::optional<PlaneKernelResult> fast = fast_path(points, norm)) {
+    return plane_from_kernel(*fast, norm);
   }
   NormalizedCloud cloud;
   cloud.points = norm.apply(points);
@@ -95,21 +113,7 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel) 
                               "points are collinear: the plane through them is not unique");
     return out;
   }
-  const PlaneKernelResult k = kernel(cloud);
-  out.jacobian_rank = k.jacobian_rank;
-  const double g = k.abcd.head<3>().norm();
-  if (!k.summary.output_written || !k.abcd.allFinite() || !(g > 0.0)) {
-    out.summary = k.summary.output_written
-                      ? fit_failure(FitStatus::numerical_failure, "plane normal vanished",
-                                    k.summary.iterations)
-                      : k.summary;
-    return out;
-  }
-  // n·(x − m)/s = −D/g  ⇔  n·x = n·m − s·D/g.
-  const Eigen::Vector3d n = k.abcd.head<3>() / g;
-  out.plane = canonical_plane(n, n.dot(norm.centroid) - norm.scale * k.abcd[3] / g);
-  out.summary = k.summary;
-  return out;
+  return plane_from_kernel(kernel(cloud), norm);
 }
 
 }  // namespace arcid::detail
