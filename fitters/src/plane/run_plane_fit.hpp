@@ -90,11 +90,16 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel,
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points, 3)) {
+  if (auto bad = check_points(points.cols(), true, 3)) {
     out.summary = *bad;
     return out;
   }
+  // One pass for finiteness, normalization and the largest coordinate.
   const PointScan<3> scan = scan_points<3>(points);
+  if (auto bad = check_points(points.cols(), scan.all_finite, 3)) {
+    out.summary = *bad;
+    return out;
+  }
   const Normalization3& norm = scan.normalization;
   if (points_coincide(norm.scale, scan.max_abs_coordinate)) {
     out.summary = fit_failure(FitStatus::degenerate_input, "all points coincide");

@@ -22,13 +22,22 @@ constexpr double kMaxScatterNormalError = 1e-12;
 
 // S = Σ q qᵀ of the normalized points q = (p − m)/s, in one pass without a copy.
 Eigen::Matrix3d normalized_scatter(Points3 points, const Normalization3& norm) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   const double inv_scale = 1.0 / norm.scale;
+  double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Eigen::Vector3d q = (points.col(i) - norm.centroid) * inv_scale;
-    scatter.selfadjointView<Eigen::Lower>().rankUpdate(q);
+    const double x = (points(0, i) - norm.centroid.x()) * inv_scale;
+    const double y = (points(1, i) - norm.centroid.y()) * inv_scale;
+    const double z = (points(2, i) - norm.centroid.z()) * inv_scale;
+    sxx += x * x;
+    sxy += x * y;
+    sxz += x * z;
+    syy += y * y;
+    syz += y * z;
+    szz += z * z;
   }
-  return scatter.selfadjointView<Eigen::Lower>();
+  Eigen::Matrix3d scatter;
+  scatter << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
+  return scatter;
 }
 
 std::optional<detail::PlaneKernelResult> plane_from_scatter(Points3 points,
