@@ -18,21 +18,48 @@ constexpr double kStepTolerance = 1e-12;
 // Σe_i² below this: the residuals are at rounding level (|e_i| ≲ 1e-14 in units of spread²).
 constexpr double kExactCost = 1e-28;
 
-// e_i = ‖q_i − c‖² − R² of the normalized points q_i = (p_i − m)/s, without a copy of them.
-template <typename PerPoint>
-void for_each_residual(Points3 points, const Normalization3& norm, const Eigen::Vector3d& c,
-                       double r, PerPoint&& per_point) {
+// One pass at (c, R): with w_i = q_i − c (q_i = (p_i − m)/s, no copy of the points) and
+// e_i = ‖w_i‖² − R², the cost Σe_i², J_sᵀJ_s and J_sᵀe from sums (J_s rows −2[w_iᵀ, R]): no n×4
+// Jacobian. A trial's pass is the next iteration's when the trial is accepted.
+struct SpherePass {
+  double cost = 0;
+  Eigen::Matrix4d jtj = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d jte = Eigen::Vector4d::Zero();
+};
+
+SpherePass sphere_pass(Points3 points, const Normalization3& norm, const Eigen::Vector3d& c,
+                       double r) {
   const double inv_scale = 1.0 / norm.scale;
+  double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0, sx = 0, sy = 0, sz = 0;
+  double sxe = 0, sye = 0, sze = 0, se = 0, see = 0;
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
     const Eigen::Vector3d w = (points.col(i) - norm.centroid) * inv_scale - c;
-    per_point(w, w.squaredNorm() - r * r);
+    const double e = w.squaredNorm() - r * r;
+    sxx += w.x() * w.x();
+    sxy += w.x() * w.y();
+    sxz += w.x() * w.z();
+    syy += w.y() * w.y();
+    syz += w.y() * w.z();
+    szz += w.z() * w.z();
+    sx += w.x();
+    sy += w.y();
+    sz += w.z();
+    sxe += w.x() * e;
+    sye += w.y() * e;
+    sze += w.z() * e;
+    se += e;
+    see += e * e;
   }
-}
-
-double sphere_cost(Points3 points, const Normalization3& norm, const Eigen::Vector3d& c, double r) {
-  double cost = 0;
-  for_each_residual(points, norm, c, r, [&](const Eigen::Vector3d&, double e) { cost += e * e; });
-  return cost;
+  SpherePass pass;
+  pass.cost = see;
+  const auto count = static_cast<double>(points.cols());
+  pass.jtj << sxx, sxy, sxz, r * sx,  //
+      sxy, syy, syz, r * sy,          //
+      sxz, syz, szz, r * sz,          //
+      r * sx, r * sy, r * sz, r * r * count;
+  pass.jtj *= 4.0;
+  pass.jte = -2.0 * Eigen::Vector4d(sxe, sye, sze, r * se);
+  return pass;
 }
 
 }  // namespace
@@ -42,32 +69,23 @@ Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptio
     const Normalization3& norm = in.normalization;
     const Plane3 plane = detail::normalize_plane(in.plane, norm);
     const Eigen::Vector3d& n = plane.normal;
-    // Start: centroid (the origin here) moved onto the plane; R = rms distance to it.
+    // Start: centroid (the origin here) moved onto the plane; R = rms distance to it (Σ‖w_i‖² is
+    // a quarter of the trace of J_sᵀJ_s's centre block).
     Eigen::Vector3d c = n * plane.offset;
-    double sum_sq = 0;  // with R = 0, e_i = ‖q_i − c‖²
-    for_each_residual(in.points, norm, c, 0.0,
-                      [&](const Eigen::Vector3d&, double e) { sum_sq += e; });
-    double r = std::sqrt(sum_sq / static_cast<double>(in.points.cols()));
-    double cost = sphere_cost(in.points, norm, c, r);
+    const double sum_sq = sphere_pass(in.points, norm, c, 0.0).jtj.topLeftCorner<3, 3>().trace();
+    double r = std::sqrt(sum_sq / (4.0 * static_cast<double>(in.points.cols())));
+    SpherePass pass = sphere_pass(in.points, norm, c, r);
     int iterations = 0;
-    bool converged = cost <= kExactCost;
+    bool converged = pass.cost <= kExactCost;
     Circle3Fit fit;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
-      // J_sᵀJ_s and J_sᵀe in one pass (rows [−2wᵀ, −2R]): no n×4 Jacobian.
-      Eigen::Matrix4d jtj = Eigen::Matrix4d::Zero();
-      Eigen::Vector4d jte = Eigen::Vector4d::Zero();
-      for_each_residual(in.points, norm, c, r, [&](const Eigen::Vector3d& w, double e) {
-        const Eigen::Vector4d row(-2.0 * w.x(), -2.0 * w.y(), -2.0 * w.z(), -2.0 * r);
-        jtj.selfadjointView<Eigen::Lower>().rankUpdate(row);
-        jte += e * row;
-      });
       Eigen::Matrix<double, 5, 5> kkt = Eigen::Matrix<double, 5, 5>::Zero();
-      kkt.topLeftCorner<4, 4>() = jtj.selfadjointView<Eigen::Lower>();
+      kkt.topLeftCorner<4, 4>() = pass.jtj;
       kkt.block<1, 3>(4, 0) = n.transpose();
       kkt.block<3, 1>(0, 4) = n;
       Eigen::Matrix<double, 5, 1> rhs;
-      rhs << -jte, -(n.dot(c) - plane.offset);
+      rhs << -pass.jte, -(n.dot(c) - plane.offset);
       const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(kkt);
       if (!lu.isInvertible()) {
         fit.summary =
@@ -80,25 +98,26 @@ Circle3Fit fit_circle3_constrained(Points3 points, const Circle3ConstrainedOptio
       for (int halving = 0; halving <= kMaxHalvings; ++halving, t *= 0.5) {
         const Eigen::Vector3d c_trial = c + t * step.head<3>();
         const double r_trial = std::abs(r + t * step[3]);  // e_i depends on R² only
-        const double cost_trial = sphere_cost(in.points, norm, c_trial, r_trial);
-        if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
+        SpherePass trial = sphere_pass(in.points, norm, c_trial, r_trial);
+        if (std::isfinite(trial.cost) && detail::acceptable_cost(trial.cost, pass.cost)) {
           descended = true;
           c = c_trial;
           r = r_trial;
-          cost = cost_trial;
+          pass = trial;
           break;
         }
       }
       converged = !descended || t * step.norm() <= kStepTolerance * (1.0 + c.norm() + r) ||
-                  cost <= kExactCost;
+                  pass.cost <= kExactCost;
     }
     fit.circle.center = norm.unapply(c);
     fit.circle.normal = in.plane.normal;
     fit.circle.radius = r * norm.scale;
     fit.plane = in.plane;
-    fit.summary = converged ? fit_success("converged (KKT Gauss-Newton, eq. 11)", iterations, cost)
-                            : fit_success("iteration limit reached", iterations, cost,
-                                          FitStatus::max_iterations);
+    fit.summary = converged
+                      ? fit_success("converged (KKT Gauss-Newton, eq. 11)", iterations, pass.cost)
+                      : fit_success("iteration limit reached", iterations, pass.cost,
+                                    FitStatus::max_iterations);
     return fit;
   });
 }
