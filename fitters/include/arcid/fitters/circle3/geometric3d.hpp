@@ -6,7 +6,7 @@ namespace arcid {
 struct Circle3Geometric3dOptions {
   PlaneFitFn plane_fit = nullptr;  // plane of the starting fit; nullptr: fit_plane_svd
   Circle2FitFn start = nullptr;    // 2D fit of the starting projected fit; nullptr: hyper
-  int max_iterations = 2000;
+  int max_iterations = 2000;  // Newton iterations (5–7 on a 60° arc; hundreds on flat ones)
   [[nodiscard]] OptionsError validate() const {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
@@ -19,11 +19,13 @@ struct Circle3Geometric3dOptions {
 // over centre c, unit normal n and radius R (the 3D analogue of the geometric circle fit;
 // cf. Chernov, "Circular and Linear Regression", 2010, ch. 4, and the point–circle distance of
 // D. Eberly, "Distance to Circles in 3D", Geometric Tools 2017). None of the seed's methods
-// minimises this; it is the reference the others are judged by. Solved with Ceres
-// (Levenberg–Marquardt, dense QR) on centred, scaled data, with two residuals (h_i, ρ_i − R) per
-// point and analytic derivatives; n lives on ceres::SphereManifold<3> (2 tangent degrees of
-// freedom), so the over-parameterisation of a unit vector adds no gauge. Started from
-// projected:hyper (or `start`) on the chosen plane. A result no better than the best straight
+// minimises this; it is the reference the others are judged by. Solved on centred, scaled data by
+// a damped Newton iteration (Levenberg–Marquardt schedule, Jacobi-scaled exact Hessian) with two
+// residuals (h_i, ρ_i − R) per point; each step turns n in its tangent plane (2 degrees of
+// freedom, no gauge), and the gradient and Hessian are sums accumulated in one pass over the
+// points (docs/methods.md §8.3). Stops when max|∇(F/2n)| ≤ 1e-12·max(1, R) in normalized units or
+// when no step decreases F in floating point. Started from projected:hyper (or `start`) on the
+// plane the prologue fitted. A result no better than the best straight
 // line in space (a runaway from a start on the wrong side of a flat sample: docs/methods.md §2.12)
 // is retried once from projected:chernov-lesort; if that is no better either, degenerate_input.
 // Needs 3 points.
