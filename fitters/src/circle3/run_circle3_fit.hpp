@@ -46,7 +46,13 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points, 3)) {
+  if (auto bad = check_points(points.cols(), true, 3)) {
+    out.summary = *bad;
+    return out;
+  }
+  // One pass for finiteness and the normalization.
+  const PointScan<3> scan = scan_points<3>(points);
+  if (auto bad = check_points(points.cols(), scan.all_finite, 3)) {
     out.summary = *bad;
     return out;
   }
@@ -55,7 +61,7 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = plane.summary;
     return out;
   }
-  const Circle3KernelInput input{points, plane.plane, compute_normalization<3>(points)};
+  const Circle3KernelInput input{points, plane.plane, scan.normalization};
   Circle3Fit fit = kernel(input);
   if (!fit.summary.output_written) {
     out.summary = fit.summary;
