@@ -93,8 +93,8 @@ TEST(Circle2WExample, PlainGeometricFitsNeverReturnARunawayCircleAsOk) {
 }
 
 // The same five points in a tilted plane in space: geometric3d's start (projected:hyper) lies
-// above them and Ceres ran away to R ≈ 1e6, labelled ok (found by the adversarial corpus); it now
-// retries from the Chernov–Lesort fit in the plane.
+// above them and the fit (then Ceres LM) ran away to R ≈ 1e6, labelled ok (adversarial corpus); it
+// now retries from the Chernov–Lesort fit in the plane.
 TEST(Circle2WExample, Geometric3dFindsTheOptimumInATiltedPlane) {
   const Eigen::Matrix3d Q =
       Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
