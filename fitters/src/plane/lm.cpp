@@ -1,6 +1,6 @@
 #include "arcid/fitters/plane/lm.hpp"
 
-#include <Eigen/QR>
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 
@@ -43,15 +43,34 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
         converged = true;
         break;
       }
+      // Newton's Hessian of ½Σd_i², not Gauss–Newton's JᵀJ alone (docs/methods.md §7.3): with
+      // g = ‖(A,B,C)‖, v = (A,B,C,0)/g, F = Σd_i² and m = Σd_i z_i = g·Jᵀd + F v, the second-order
+      // part is [−(m vᵀ + v mᵀ) + 3F vvᵀ − F EᵀE]/g². Without it the iteration converges only
+      // linearly, at the rate λ₁/λ₂ of the scatter (≈ 0.7 on a noisy 60° arc). The scale gauge
+      // (d is unchanged along p) is fixed by a penalty ‖JᵀJ‖·p̂p̂ᵀ, which changes no residual.
+      const Eigen::Vector4d jtd = J.transpose() * d;
+      const double g = p.head<3>().norm();
+      Eigen::Vector4d v;
+      v << p.head<3>() / g, 0.0;
+      const Eigen::Vector4d m = g * jtd + cost * v;
+      Eigen::Matrix4d hessian = J.transpose() * J;
+      const Eigen::Vector4d p_hat = p / p.norm();
+      hessian += hessian.norm() * p_hat * p_hat.transpose();
+      hessian +=
+          (-(m * v.transpose() + v * m.transpose()) + 3.0 * cost * v * v.transpose()) / (g * g);
+      hessian.topLeftCorner<3, 3>().diagonal().array() -= cost / (g * g);
+      const Eigen::Matrix4d scaled = h.asDiagonal() * hessian * h.asDiagonal();
+      const Eigen::Vector4d scaled_gradient = h.asDiagonal() * jtd;
       bool accepted = false;
       while (!accepted && lambda <= kMaxLambda) {
-        // Damped step as the least-squares solution of [Js; √λ I] δ = [−d; 0] (QR, no normal
-        // equations): (JsᵀJs + λI) is singular along the gauge without the damping.
-        Eigen::MatrixXd A(Js.rows() + 4, 4);
-        A << Js, std::sqrt(lambda) * Eigen::Matrix4d::Identity();
-        Eigen::VectorXd b = Eigen::VectorXd::Zero(Js.rows() + 4);
-        b.head(Js.rows()) = -d;
-        const Eigen::Vector4d step = h.asDiagonal() * A.colPivHouseholderQr().solve(b);
+        Eigen::Matrix4d damped = scaled;
+        damped.diagonal().array() += lambda;
+        const Eigen::LLT<Eigen::Matrix4d> llt(damped);
+        if (llt.info() != Eigen::Success) {  // not positive definite far from the minimum
+          lambda *= 10.0;
+          continue;
+        }
+        const Eigen::Vector4d step = h.asDiagonal() * llt.solve(-scaled_gradient);
         Eigen::Vector4d trial = p + step;
         trial /= trial.norm();  // the gauge: d is unchanged by rescaling (A,B,C,D)
         const Eigen::VectorXd d_trial = detail::plane_distances(q, trial);
