@@ -19,7 +19,9 @@ struct PlaneLmOptions {
 //   d_i = (A x_i + B y_i + C z_i + D) / √(A² + B² + C²),
 // by the linearisation of eq. 7 with the identification Jacobian rows
 // J_i = [∂d_i/∂A ∂d_i/∂B ∂d_i/∂C ∂d_i/∂D] and column scaling (eq. 8; the seed's ‖J_ki⁻¹‖ means
-// 1/‖J_ki‖). The damping is Marquardt's (D. W. Marquardt, SIAM J. Appl. Math. 11 (1963) 431).
+// 1/‖J_ki‖). The damping is Marquardt's (D. W. Marquardt, SIAM J. Appl. Math. 11 (1963) 431),
+// applied to Newton's Hessian JᵀJ + Σ d_i ∇²d_i (closed form from Jᵀd and Σd_i²; Gauss–Newton's
+// JᵀJ alone converges at the linear rate λ₁/λ₂ of the scatter, docs/methods.md §7.2–7.3).
 // d is invariant to the scale of (A,B,C,D) (J·p = 0); the damping keeps each step defined and
 // the iterate is renormalised to ‖p‖ = 1, which changes no residual. Started from the plane
 // through three well-spread data points (the first, the farthest from it, and the farthest from
