@@ -48,6 +48,8 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
       // part is [−(m vᵀ + v mᵀ) + 3F vvᵀ − F EᵀE]/g². Without it the iteration converges only
       // linearly, at the rate λ₁/λ₂ of the scatter (≈ 0.7 on a noisy 60° arc). The scale gauge
       // (d is unchanged along p) is fixed by a penalty ‖JᵀJ‖·p̂p̂ᵀ, which changes no residual.
+      // Normal equations suffice: the step's accuracy sets only the speed of convergence, and the
+      // minimum is decided by the cosine test on Jᵀd above.
       const Eigen::Vector4d jtd = J.transpose() * d;
       const double g = p.head<3>().norm();
       Eigen::Vector4d v;
