@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../iteration.hpp"
+#include "../scatter.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "run_circle3_fit.hpp"
 
@@ -224,13 +225,8 @@ Solution solve_lm(Points3 points, const Normalization3& norm, const Circle3State
 // Σ dist² of the normalized points (centroid 0) to their best straight line in space: the
 // scatter Σ q qᵀ minus its largest eigenvalue. One pass, no copy of the points.
 double best_line_cost(Points3 points, const Normalization3& norm) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  const double inv_scale = 1.0 / norm.scale;
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Eigen::Vector3d q = (points.col(i) - norm.centroid) * inv_scale;
-    scatter.selfadjointView<Eigen::Lower>().rankUpdate(q);
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(detail::normalized_scatter(points, norm),
+                                                           Eigen::EigenvaluesOnly);
   return eig.eigenvalues()[0] + eig.eigenvalues()[1];
 }
 

@@ -1,6 +1,7 @@
 #include <Eigen/Geometry>
 
 #include "../iteration.hpp"
+#include "../scatter.hpp"
 #include "run_plane_fit.hpp"
 
 namespace arcid::detail {
@@ -52,6 +53,26 @@ PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
                         : fit_success("iteration limit reached", iterations, cost,
                                       FitStatus::max_iterations);
   return k;
+}
+
+Eigen::Matrix3d normalized_scatter(Points3 points, const Normalization3& normalization) {
+  const double inv_scale = 1.0 / normalization.scale;
+  const Eigen::Vector3d& m = normalization.centroid;
+  double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const double x = (points(0, i) - m.x()) * inv_scale;
+    const double y = (points(1, i) - m.y()) * inv_scale;
+    const double z = (points(2, i) - m.z()) * inv_scale;
+    sxx += x * x;
+    sxy += x * y;
+    sxz += x * z;
+    syy += y * y;
+    syz += y * z;
+    szz += z * z;
+  }
+  Eigen::Matrix3d scatter;
+  scatter << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
+  return scatter;
 }
 
 PlaneFit plane_from_kernel(const PlaneKernelResult& k, const Normalization3& norm) {

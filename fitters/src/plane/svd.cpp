@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <limits>
 
+#include "../scatter.hpp"
 #include "run_plane_fit.hpp"
 
 namespace arcid {
@@ -20,30 +21,11 @@ namespace {
 constexpr double kScatterRounding = 32.0;
 constexpr double kMaxScatterNormalError = 1e-12;
 
-// S = Σ q qᵀ of the normalized points q = (p − m)/s, in one pass without a copy.
-Eigen::Matrix3d normalized_scatter(Points3 points, const Normalization3& norm) {
-  const double inv_scale = 1.0 / norm.scale;
-  double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const double x = (points(0, i) - norm.centroid.x()) * inv_scale;
-    const double y = (points(1, i) - norm.centroid.y()) * inv_scale;
-    const double z = (points(2, i) - norm.centroid.z()) * inv_scale;
-    sxx += x * x;
-    sxy += x * y;
-    sxz += x * z;
-    syy += y * y;
-    syz += y * z;
-    szz += z * z;
-  }
-  Eigen::Matrix3d scatter;
-  scatter << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
-  return scatter;
-}
-
 std::optional<detail::PlaneKernelResult> plane_from_scatter(Points3 points,
                                                             const Normalization3& norm) {
   const auto n = static_cast<double>(points.cols());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(normalized_scatter(points, norm) / n);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(
+      detail::normalized_scatter(points, norm) / n);
   if (eig.info() != Eigen::Success) return std::nullopt;
   const Eigen::Vector3d& lambda = eig.eigenvalues();
   const double gap = lambda[1] - lambda[0];
