@@ -68,7 +68,6 @@ AxisMethodsCell make_cell(const CellSettings& c) {
                    3 * c.n_poses,
                    c.sigma,
                    {{"rom_deg", c.rom_deg},
-                    {"sigma", c.sigma},
                     {"leakage_deg", c.leakage_deg},
                     {"leakage_random", c.leakage_random ? 1.0 : 0.0},
                     {"shank_motion_deg", c.shank_deg},

@@ -420,6 +420,14 @@ std::string summary_csv(const Study& study, const std::vector<SummaryRow>& rows)
   }
   block_header(header, study, "");
   block_header(header, study, "_converged");
+  // A scenario parameter named like a fixed column would make a reader keyed by name pick
+  // either copy; that is a bug in the experiment's scenario list.
+  std::vector<std::string> sorted = header;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end()) {
+    throw std::logic_error("summary.csv of " + study.experiment + " would have two columns named " +
+                           *twice);
+  }
   CsvTable t(header);
   for (const SummaryRow& r : rows) {
     const Scenario& s = study.scenarios[static_cast<std::size_t>(r.scenario)];

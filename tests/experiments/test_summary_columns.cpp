@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,14 @@ TEST(SummaryColumns, CellsKeepTheirOwnScenarioAndMethod) {
     EXPECT_EQ(csv_number(rows[k], "n_points"), s == 0 ? 10 : 20);
     EXPECT_DOUBLE_EQ(csv_number(rows[k], "bias_radius"), 10.0 * s + m);
   }
+}
+
+TEST(SummaryColumns, AParameterNamedLikeAFixedColumnIsRefused) {
+  Study study = one_cell_study({});
+  study.scenarios.front().parameters = {{"sigma", 0.1}};
+  EXPECT_THROW(summary_csv(study, summarize({}, 1, 1, 0)), std::logic_error);
+  study.scenarios.front().parameters = {{"rom_deg", 30.0}};
+  EXPECT_NO_THROW(summary_csv(study, summarize({}, 1, 1, 0)));
 }
 
 }  // namespace
