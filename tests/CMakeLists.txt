@@ -92,6 +92,11 @@ target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/sr
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)
+# The report's section registry and order (a run whose order differs from the folder names').
+arcid_add_test(test_report_sections
+  SOURCES reports/test_section_order.cpp
+  LIBS arcid::reports arcid::experiments)
+target_include_directories(test_report_sections PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
 add_test(NAME reproduce.quick
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid> --reproduce)
 set_tests_properties(reports.fixture reproduce.quick PROPERTIES

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "arcid/experiments/experiment.hpp"
 #include "arcid/experiments/output.hpp"
 #include "arcid/experiments/progress.hpp"
 #include "arcid/experiments/version.hpp"
@@ -113,10 +114,10 @@ extern "C" void on_sigint(int) { g_stop_requested.store(true); }
 nlohmann::ordered_json run_identity(const Study& study, std::int64_t trials, const RunConfig& cfg) {
   std::vector<std::string> scenarios;
   for (const auto& s : study.scenarios) scenarios.push_back(s.name);
-  return {{"experiment", study.experiment}, {"trials", trials},
-          {"seed", cfg.seed},               {"unit_size", cfg.unit_size},
-          {"scenarios", scenarios},         {"methods", study.methods},
-          {"extra_metrics", study.extra_metrics}};
+  return {
+      {"experiment", study.experiment},      {"trials", trials},       {"seed", cfg.seed},
+      {"unit_size", cfg.unit_size},          {"scenarios", scenarios}, {"methods", study.methods},
+      {"extra_metrics", study.extra_metrics}};
 }
 
 // Refuses to resume into units of another run, naming each setting that differs. Without a saved
@@ -331,16 +332,22 @@ std::vector<TrialRecord> run_trials(const Study& study, std::int64_t trials, con
 void write_manifest(const std::filesystem::path& dir, const ManifestHeader& header,
                     const nlohmann::ordered_json& details, const std::vector<std::string>& files,
                     double wall_seconds) {
-  nlohmann::ordered_json manifest = {{"experiment", header.experiment},
-                                     {"reproduces", header.reproduces},
-                                     {"git_revision", git_revision()},
-                                     {"build_type", build_type()},
-                                     {"seed", header.seed},
-                                     {"trials", header.trials},
-                                     {"threads", header.threads},
-                                     {"ranks", header.ranks},
-                                     {"unit_size", header.unit_size},
-                                     {"quick", header.quick}};
+  nlohmann::ordered_json manifest;
+  manifest["experiment"] = header.experiment;
+  // The experiment's place in the registry: the report shows sections in this order. Outputs
+  // that are not registered experiments (the benchmarks) have none.
+  if (const Experiment* e = find_experiment(header.experiment)) {
+    manifest["position"] = e - experiments().data();
+  }
+  manifest["reproduces"] = header.reproduces;
+  manifest["git_revision"] = git_revision();
+  manifest["build_type"] = build_type();
+  manifest["seed"] = header.seed;
+  manifest["trials"] = header.trials;
+  manifest["threads"] = header.threads;
+  manifest["ranks"] = header.ranks;
+  manifest["unit_size"] = header.unit_size;
+  manifest["quick"] = header.quick;
   for (const auto& [key, value] : details.items()) manifest[key] = value;
   manifest["wall_time_s"] = wall_seconds;
   manifest["files"] = files;

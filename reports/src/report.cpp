@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <tuple>
+#include <vector>
 
 #include "arcid/core/file_io.hpp"
 #include "gnuplot.hpp"
@@ -13,37 +17,9 @@
 namespace arcid::reports {
 namespace {
 
-struct SectionRenderer {
-  std::string_view experiment;
-  std::string_view title;
-  void (*render)(const SectionContext&);
-};
-
-// Sections in report order; an experiment folder with no renderer gets the generic summary.
-constexpr std::array kSections{
-    SectionRenderer{"fitter-comparison", "2D circle fitters: the dissertation's comparison",
-                    &render_fitter_comparison},
-    SectionRenderer{"noise-arc-sweep", "2D circle fitters against the KCR bound",
-                    &render_noise_arc_sweep},
-    SectionRenderer{"identification-simulated", "Ankle-axis identification on the model: Fig. 5",
-                    &render_identification},
-    SectionRenderer{"identification-experimental",
-                    "Ankle-axis identification with the experimental protocol: Fig. 6",
-                    &render_identification},
-    SectionRenderer{"observability", "Observability of the identification and pose-set selection",
-                    &render_observability},
-    SectionRenderer{"axis-methods", "When is the arc method good enough? Axis methods compared",
-                    &render_axis_methods},
-    SectionRenderer{"ankle-workspace", "The ankle workspace: Tables 1-3 and Fig. 2",
-                    &render_ankle_workspace},
-    SectionRenderer{"robot-design", "The 2-DOF ankle robot: design check (sec. 3.3)",
-                    &render_robot_design},
-    SectionRenderer{"adversarial", "Adversarial inputs: every method on the corpus",
-                    &render_adversarial},
-    SectionRenderer{"mpi-scaling", "Scaling of a run over threads and MPI ranks",
-                    &render_mpi_scaling},
-    SectionRenderer{"benchmarks", "Speed of the fitters (arcid-bench)", &render_benchmarks},
-};
+#define ARCID_LIST_SECTION(experiment, stem, title) Section{experiment, title, &render_##stem},
+constexpr std::array kSections{ARCID_REPORT_SECTIONS(ARCID_LIST_SECTION)};
+#undef ARCID_LIST_SECTION
 
 nlohmann::json read_manifest(const std::filesystem::path& path) {
   if (const std::string why = open_failure_reason(path); !why.empty()) {
@@ -86,9 +62,16 @@ std::string provenance(const nlohmann::json& m) {
   for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? "; " : "") + parts[k];
   return text + ".";
 }
-
-
 }  // namespace
+
+std::span<const Section> sections() { return kSections; }
+
+const Section* find_section(std::string_view experiment) {
+  for (const auto& s : kSections) {
+    if (s.experiment == experiment) return &s;
+  }
+  return nullptr;
+}
 
 ReportFiles write_report(const std::filesystem::path& in, const std::filesystem::path& out) {
   if (!std::filesystem::is_directory(in)) {
@@ -106,42 +89,43 @@ ReportFiles write_report(const std::filesystem::path& in, const std::filesystem:
                 " (trials.csv, summary.csv, manifest.json) and sets its numbers beside the "
                 "dissertation's where it has one. Re-rendering never reruns a fit.");
   if (!files.figures) doc.paragraph("gnuplot was not found: figures are omitted.");
-  std::vector<std::filesystem::path> dirs;
-  for (const auto& e : kSections) {
-    if (std::filesystem::exists(in / e.experiment / "manifest.json")) {
-      dirs.push_back(in / e.experiment);
-    }
-  }
-  std::vector<std::filesystem::path> others;
+  // Sections in the run's order: an experiment's manifest records its place in the experiment
+  // registry ("position"); outputs without one (the benchmarks, the scaling measurement, a
+  // folder of an older version) follow, by folder name.
+  struct Output {
+    std::filesystem::path dir;
+    nlohmann::json manifest;
+    std::int64_t position;
+  };
+  std::vector<Output> outputs;
   for (const auto& entry : std::filesystem::directory_iterator(in)) {
-    if (std::filesystem::exists(entry.path() / "manifest.json") &&
-        std::find(dirs.begin(), dirs.end(), entry.path()) == dirs.end()) {
-      others.push_back(entry.path());
-    }
+    if (!std::filesystem::exists(entry.path() / "manifest.json")) continue;
+    nlohmann::json manifest = read_manifest(entry.path() / "manifest.json");
+    const auto position = manifest.contains("position") && manifest["position"].is_number_integer()
+                              ? manifest["position"].get<std::int64_t>()
+                              : std::numeric_limits<std::int64_t>::max();
+    outputs.push_back({entry.path(), std::move(manifest), position});
   }
-  std::sort(others.begin(), others.end());
-  dirs.insert(dirs.end(), others.begin(), others.end());
-  if (dirs.empty()) {
+  std::sort(outputs.begin(), outputs.end(), [](const Output& a, const Output& b) {
+    return std::tie(a.position, a.dir) < std::tie(b.position, b.dir);
+  });
+  if (outputs.empty()) {
     throw std::invalid_argument(in.string() + " holds no experiment output: " + kExpectedInput);
   }
   std::filesystem::create_directories(out / "figures");
-  for (const auto& dir : dirs) {
-    const nlohmann::json manifest = read_manifest(dir / "manifest.json");
+  for (const auto& [dir, manifest, position] : outputs) {
     const std::string name = manifest.value("experiment", dir.filename().string());
-    const SectionRenderer* renderer = nullptr;
-    for (const auto& s : kSections) {
-      if (s.experiment == name) renderer = &s;
-    }
-    doc.heading(2, renderer ? std::string(renderer->title) + " (" + name + ")" : name);
+    const Section* section = find_section(name);
+    doc.heading(2, section ? std::string(section->title) + " (" + name + ")" : name);
     // The renderer writes its body and its summary; the section opens with the summary, then
     // the provenance, then the body.
     Document body;
     std::vector<std::string> summary;
     const SectionContext ctx{dir, out / "figures", manifest, body, summary};
-    if (renderer) {
-      renderer->render(ctx);
+    if (section) {
+      section->render(ctx);
     } else {
-      render_generic_study(ctx);
+      render_generic(ctx);
     }
     if (!summary.empty()) doc.summary(summary);
     doc.paragraph(provenance(manifest));

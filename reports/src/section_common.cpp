@@ -130,9 +130,20 @@ void render_summary_table(const SectionContext& ctx, const Table& summary,
   ctx.doc.table(header, rows, caption);
 }
 
-void render_generic_study(const SectionContext& ctx) {
+void render_generic(const SectionContext& ctx) {
+  const std::string name = ctx.manifest.value("experiment", ctx.dir.filename().string());
+  if (!std::filesystem::exists(ctx.dir / "summary.csv")) {
+    std::string files;
+    for (const auto& f : ctx.manifest.value("files", nlohmann::json::array())) {
+      files += (files.empty() ? "" : ", ") + f.get<std::string>();
+    }
+    ctx.summary = {"Output of " + name + ": no section of this report renders it.",
+                   "Its files: " + (files.empty() ? std::string("none listed") : files) + ".",
+                   "Read them in " + ctx.dir.string() + "."};
+    return;
+  }
   const Table summary = Table::read(ctx.dir / "summary.csv");
-  ctx.summary = {"Monte Carlo study " + ctx.manifest.value("experiment", std::string()) + " over " +
+  ctx.summary = {"Monte Carlo study " + name + " over " +
                      std::to_string(summary.distinct("scenario").size()) + " scenarios and " +
                      std::to_string(summary.distinct("method").size()) + " methods.",
                  "Medians are over all trials, a failed trial counting as an infinite error.",

@@ -1,10 +1,13 @@
-// Internal: one renderer per experiment (reports/src/section_<name>.cpp), listed in report.cpp.
-// A renderer reads only the files in its experiment's output folder.
+// Internal: one renderer per experiment (reports/src/section_<stem>.cpp, built by the CMake
+// glob), registered by one line of ARCID_REPORT_SECTIONS below. A renderer reads only the files
+// in its experiment's output folder.
 #pragma once
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "document.hpp"
@@ -40,16 +43,41 @@ bool boxplot_by_method(const SectionContext& ctx, const Table& trials, const std
 void render_summary_table(const SectionContext& ctx, const Table& summary,
                           const std::string& caption);
 
-void render_fitter_comparison(const SectionContext& ctx);
-void render_noise_arc_sweep(const SectionContext& ctx);
-void render_ankle_workspace(const SectionContext& ctx);
-void render_robot_design(const SectionContext& ctx);
-void render_mpi_scaling(const SectionContext& ctx);
-void render_benchmarks(const SectionContext& ctx);
-void render_identification(const SectionContext& ctx);
-void render_observability(const SectionContext& ctx);
-void render_adversarial(const SectionContext& ctx);
-void render_axis_methods(const SectionContext& ctx);
-void render_generic_study(const SectionContext& ctx);
+// Every dedicated section, one line each: X(the output's "experiment" in its manifest, the
+// renderer's stem (render_<stem> in section_<stem>.cpp), the section's heading). The order of
+// these lines is not the report's: sections follow the run's order, the "position" each
+// experiment's manifest records (its place in the experiment registry).
+#define ARCID_REPORT_SECTIONS(X)                                                                  \
+  X("fitter-comparison", fitter_comparison, "2D circle fitters: the dissertation's comparison")   \
+  X("noise-arc-sweep", noise_arc_sweep, "2D circle fitters against the KCR bound")                \
+  X("identification-simulated", identification, "Ankle-axis identification on the model: Fig. 5") \
+  X("identification-experimental", identification,                                                \
+    "Ankle-axis identification with the experimental protocol: Fig. 6")                           \
+  X("observability", observability, "Observability of the identification and pose-set selection") \
+  X("axis-methods", axis_methods, "When is the arc method good enough? Axis methods compared")    \
+  X("ankle-workspace", ankle_workspace, "The ankle workspace: Tables 1-3 and Fig. 2")             \
+  X("robot-design", robot_design, "The 2-DOF ankle robot: design check (sec. 3.3)")               \
+  X("adversarial", adversarial, "Adversarial inputs: every method on the corpus")                 \
+  X("mpi-scaling", mpi_scaling, "Scaling of a run over threads and MPI ranks")                    \
+  X("benchmarks", benchmarks, "Speed of the fitters (arcid-bench)")
+
+#define ARCID_DECLARE_SECTION(experiment, stem, title) \
+  void render_##stem(const SectionContext& ctx);
+ARCID_REPORT_SECTIONS(ARCID_DECLARE_SECTION)
+#undef ARCID_DECLARE_SECTION
+
+struct Section {
+  std::string_view experiment;
+  std::string_view title;
+  void (*render)(const SectionContext&);
+};
+
+// The registered sections, and the one that renders `experiment` (nullptr if none does).
+std::span<const Section> sections();
+const Section* find_section(std::string_view experiment);
+
+// For an output no section renders: the summary table of a Monte Carlo study (summary.csv), or,
+// for any other output, a line saying no section renders it and which files it holds.
+void render_generic(const SectionContext& ctx);
 
 }  // namespace arcid::reports

@@ -25,6 +25,13 @@ for manifest in "$in"/*/manifest.json; do
   grep -q "($name)" "$md" || { echo "no section for $name"; exit 1; }
 done
 [ "$(grep -c '<table>' "$html")" -ge 4 ] || { echo "too few tables"; exit 1; }
+# After a run, the sections follow the experiment registry's order (`arcid run --list`), which
+# each manifest records; the report keeps no order of its own.
+if [ "$2" = "--reproduce" ]; then
+  listed="$("$arcid" run --list | awk '{print $1}')"
+  shown="$(sed -n 's/^## .*(\([a-z0-9-]*\))$/\1/p' "$md")"
+  [ "$listed" = "$shown" ] || { printf 'sections not in the run order:\n%s\n' "$shown"; exit 1; }
+fi
 # Every method a finding ranks carries its failure rate, and no section names tracker items.
 if grep -E '^- .*(closest to|ahead of|Largest difference)' "$md" | grep -v 'failed)' | grep -q .; then
   echo "a finding ranks methods without their failure rates"; exit 1
