@@ -17,9 +17,12 @@
 
 namespace {
 
+// The method's minimum, in one place: its own check and its descriptor both read it.
+constexpr int kThreePointMinPoints = 3;
+
 arcid::Circle2Fit fit_three_point(arcid::Points2 p) {
   arcid::Circle2Fit out;
-  if (p.cols() < 3) {
+  if (p.cols() < kThreePointMinPoints) {
     out.summary = arcid::fit_failure(arcid::FitStatus::too_few_points, "needs 3 points");
     return out;
   }
@@ -65,8 +68,8 @@ int main() {
   std::vector<arcid::Circle2Method> methods(arcid::circle2_methods().begin(),
                                             arcid::circle2_methods().end());
   int calls = 0;  // state of the closure: how often the method ran
-  methods.push_back({"three-point", arcid::MethodFamily::algebraic, 3, "user example",
-                     [&calls](arcid::Points2 p) {
+  methods.push_back({"three-point", arcid::MethodFamily::algebraic, kThreePointMinPoints,
+                     "user example", [&calls](arcid::Points2 p) {
                        ++calls;
                        return fit_three_point(p);
                      }});

@@ -52,46 +52,47 @@ constexpr bool kGeometricMinimum = true;
 // The built-in 2D circle fitters. Add a method here (one line) and it is listed by the CLI,
 // tested by tests/fitters, benchmarked and available to every experiment.
 const std::array kCircle2Methods{
-    Circle2Method{"hyper", MethodFamily::algebraic, 3,
+    Circle2Method{"hyper", MethodFamily::algebraic, kCircle2MinPoints,
                   "Al-Sharadqah & Chernov 2009, EJS 3:886, sec. 7 (HyperSVD)",
                   &with_defaults<fit_circle_hyper>, kFullyInvariant},
-    Circle2Method{"kasa", MethodFamily::algebraic, 3, "Kasa 1976, IEEE TIM 25:8, eq. 4",
-                  &with_defaults<fit_circle_kasa>, kFullyInvariant},
-    Circle2Method{"karimaki", MethodFamily::algebraic, 3,
+    Circle2Method{"kasa", MethodFamily::algebraic, kCircle2MinPoints,
+                  "Kasa 1976, IEEE TIM 25:8, eq. 4", &with_defaults<fit_circle_kasa>,
+                  kFullyInvariant},
+    Circle2Method{"karimaki", MethodFamily::algebraic, kCircle2MinPoints,
                   "Karimaki 1991, NIM A305:187 (closed form, error matrix, correction)",
                   &with_defaults<fit_circle_karimaki>, kFullyInvariant},
-    Circle2Method{"landau", MethodFamily::iterative, 3,
+    Circle2Method{"landau", MethodFamily::iterative, kCircle2MinPoints,
                   "Landau 1987, CVGIP 38:317 (fixed-point iteration)",
                   &with_defaults<fit_circle_landau>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"pratt", MethodFamily::algebraic, 3,
+    Circle2Method{"pratt", MethodFamily::algebraic, kCircle2MinPoints,
                   "Pratt 1987, SIGGRAPH 21(4):145 (B^2+C^2-4AD=1, PrattSVD)",
                   &with_defaults<fit_circle_pratt>, kFullyInvariant},
-    Circle2Method{"riemann", MethodFamily::algebraic, 3,
+    Circle2Method{"riemann", MethodFamily::algebraic, kCircle2MinPoints,
                   "Lillekjendlie 1997, CVIU 67:311 (Riemann sphere plane fit)",
                   &with_defaults<fit_circle_riemann>, kFullyInvariant},
-    Circle2Method{"lm", MethodFamily::geometric, 3,
+    Circle2Method{"lm", MethodFamily::geometric, kCircle2MinPoints,
                   "Chernov & Lesort 2005, JMIV 23:239 (Levenberg-Marquardt, full a,b,R)",
                   &with_defaults<fit_circle_lm>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"trust-region", MethodFamily::geometric, 3,
+    Circle2Method{"trust-region", MethodFamily::geometric, kCircle2MinPoints,
                   "More 1978, LNM 630:105 (trust region via Ceres, residual r_i - R)",
                   &with_defaults<fit_circle_trust_region>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"chernov-lesort", MethodFamily::geometric, 3,
+    Circle2Method{"chernov-lesort", MethodFamily::geometric, kCircle2MinPoints,
                   "Chernov & Lesort 2005, JMIV 23:239, sec. 3 (LM in A, D, theta; exact distance)",
                   &with_defaults<fit_circle_chernov_lesort>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"thomas", MethodFamily::algebraic, 3,
+    Circle2Method{"thomas", MethodFamily::algebraic, kCircle2MinPoints,
                   "Thomas & Chan 1989, CVGIP 45:362 (power sums, centred)",
                   &with_defaults<fit_circle_thomas>, kFullyInvariant},
-    Circle2Method{"taubin", MethodFamily::algebraic, 3,
+    Circle2Method{"taubin", MethodFamily::algebraic, kCircle2MinPoints,
                   "Taubin 1991, IEEE PAMI 13:1115 (TaubinSVD)", &with_defaults<fit_circle_taubin>,
                   kFullyInvariant},
     // Named variants (options other than the defaults), tested and compared like the others.
-    Circle2Method{"landau:accelerated", MethodFamily::iterative, 3,
+    Circle2Method{"landau:accelerated", MethodFamily::iterative, kCircle2MinPoints,
                   "Landau 1987 with SQUAREM (Varadhan & Roland 2008, Scand. J. Stat. 35:335, S3)",
                   &landau_accelerated, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"lm:kasa-start", MethodFamily::geometric, 3,
+    Circle2Method{"lm:kasa-start", MethodFamily::geometric, kCircle2MinPoints,
                   "Chernov & Lesort 2005, JMIV 23:239, started from Kasa instead of Hyper",
                   &lm_kasa_start, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"trust-region:dogleg", MethodFamily::geometric, 3,
+    Circle2Method{"trust-region:dogleg", MethodFamily::geometric, kCircle2MinPoints,
                   "Powell 1970 dogleg trust region (Ceres DOGLEG), residual r_i - R",
                   &trust_region_dogleg, kFullyInvariant, kGeometricMinimum},
 };
@@ -103,13 +104,13 @@ PlaneFit plane_with_defaults(Points3 points) {
 
 // The built-in plane fitters (one line each, like kCircle2Methods).
 const std::array kPlaneMethods{
-    PlaneMethod{"svd", MethodFamily::algebraic, 3,
+    PlaneMethod{"svd", MethodFamily::algebraic, kPlaneMinPoints,
                 "Shakarji 1998, J. Res. NIST 103:633, sec. 3.1; dissertation sec. 4.3 Step 1",
                 &plane_with_defaults<fit_plane_svd>, kFullyInvariant, kGeometricMinimum},
-    PlaneMethod{"lm", MethodFamily::geometric, 3,
+    PlaneMethod{"lm", MethodFamily::geometric, kPlaneMinPoints,
                 "Marquardt 1963; dissertation sec. 4.2 eqs. 7, 8, 10",
                 &plane_with_defaults<fit_plane_lm>, kFullyInvariant, kGeometricMinimum},
-    PlaneMethod{"tsvd-gn", MethodFamily::geometric, 3,
+    PlaneMethod{"tsvd-gn", MethodFamily::geometric, kPlaneMinPoints,
                 "dissertation sec. 4.2 eq. 9 (truncated SVD); Hollerbach & Wampler 1996",
                 &plane_with_defaults<fit_plane_tsvd_gn>, kFullyInvariant, kGeometricMinimum},
 };
@@ -158,19 +159,20 @@ const PlaneMethod* find_plane_method(std::string_view name, std::span<const Plan
 
 std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> circle2) {
   std::vector<Circle3Method> methods;
-  methods.push_back({"constrained", MethodFamily::iterative, 3,
+  methods.push_back({"constrained", MethodFamily::iterative, kCircle3MinPoints,
                      "dissertation sec. 4.2 Step 2, eq. 11 (sphere residuals, KKT)",
                      &constrained_circle3});
   for (const auto& m : circle2) {
     const Circle2Method* fit2 = &m;
-    methods.push_back({"projected:" + std::string(m.name), m.family, std::max(3, m.min_points),
+    methods.push_back({"projected:" + std::string(m.name), m.family,
+                       std::max(kCircle3MinPoints, m.min_points),
                        "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
                        [fit2](Points3 points, const PlaneFitFn& plane_fit) {
                          return fit_circle3_projected(points, fit2->fit, {.plane_fit = plane_fit});
                        },
                        m.invariance, m.geometric_minimum, fit2});
   }
-  methods.push_back({"geometric3d", MethodFamily::geometric, 3,
+  methods.push_back({"geometric3d", MethodFamily::geometric, kCircle3MinPoints,
                      "orthogonal-distance ML circle in space (Ceres), from projected:hyper",
                      &geometric3d_circle3, kFullyInvariant, kGeometricMinimum});
   return methods;

@@ -92,4 +92,13 @@ Circle2Fit run_algebraic_fit(Points2 points, const Options& options, Eigen::Inde
   return run_algebraic_fit(points, min_points, constraint, std::forward<Kernel>(accurate));
 }
 
+// The same with the built-in fitters' minimum, kCircle2MinPoints.
+template <typename Options, typename Kernel>
+requires requires(const Options& o) { o.validate(); }
+Circle2Fit run_algebraic_fit(Points2 points, const Options& options,
+                             const AlgebraicConstraint& constraint, Kernel&& accurate) {
+  return run_algebraic_fit(points, options, kCircle2MinPoints, constraint,
+                           std::forward<Kernel>(accurate));
+}
+
 }  // namespace arcid::detail

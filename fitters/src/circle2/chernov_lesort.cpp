@@ -126,7 +126,7 @@ Stop descend(Points2 p, const Normalization2& norm, const Circle2ChernovLesortOp
 }  // namespace
 
 Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options) {
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
     AlgebraicCircle q = from_circle(fit.circle);

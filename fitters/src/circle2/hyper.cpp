@@ -8,7 +8,7 @@ namespace arcid {
 
 Circle2Fit fit_circle_hyper(Points2 points, const Circle2HyperOptions& options) {
   return detail::run_algebraic_fit(
-      points, options, 3, detail::kHyperConstraint, [](Points2 p, const Normalization2& norm) {
+      points, options, detail::kHyperConstraint, [](Points2 p, const Normalization2& norm) {
         const detail::AlgebraicRFactor factor = detail::algebraic_r_factor(p, norm);
         const double Mz = factor.z_mean;
         Eigen::Matrix4d N;       // N_H = 2T − P for centred data (docs/methods.md §1.2 table)

@@ -44,7 +44,7 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
   Normalized result;
   Eigen::Index origin_index = 0;
   KarimakiFit out;
-  out.fit = detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  out.fit = detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     const Eigen::Index n = p.cols();
     origin_index = n / 3;
     result.scale = norm.scale;

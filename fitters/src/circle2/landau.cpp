@@ -50,7 +50,7 @@ class LandauMap {
 }  // namespace
 
 Circle2Fit fit_circle_landau(Points2 points, const Circle2LandauOptions& options) {
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
     LandauMap T(p, norm);

@@ -11,7 +11,7 @@
 namespace arcid {
 
 Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options) {
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
     Eigen::Vector3d theta(fit.circle.center.x(), fit.circle.center.y(), fit.circle.radius);

@@ -9,7 +9,7 @@
 namespace arcid {
 
 Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options) {
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit;
     if (!(options.mean_square_radius > 0.0) || !std::isfinite(options.mean_square_radius)) {
       fit.summary = fit_failure(FitStatus::numerical_failure, "mean_square_radius must be > 0");

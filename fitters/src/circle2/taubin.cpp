@@ -11,7 +11,7 @@ namespace arcid {
 
 Circle2Fit fit_circle_taubin(Points2 points, const Circle2TaubinOptions& options) {
   return detail::run_algebraic_fit(
-      points, options, 3, detail::kTaubinConstraint, [](Points2 p, const Normalization2& norm) {
+      points, options, detail::kTaubinConstraint, [](Points2 p, const Normalization2& norm) {
         // R factor of Z' = [z − 1, u, v, 1] (streamed, no n-sized storage; algebraic_svd.hpp). M_z
         // is 1 up to rounding by construction of the normalization, so z − 1 is already nearly
         // centred; the exact centring by M_z = 1 + δ is the column operation T below, which then

@@ -67,12 +67,12 @@ Circle2Fit fit_circle_thomas(Points2 points, const Circle2ThomasOptions& options
   if (!options.raw_power_sums) {
     // The centred power sums are Kåsa's moments, and Cramer's rule on them Kåsa's solve: the
     // one-pass moment route when it is well conditioned, the centred two-pass sums otherwise.
-    return detail::run_algebraic_fit(points, options, 3, detail::kKasaConstraint,
+    return detail::run_algebraic_fit(points, options, detail::kKasaConstraint,
                                      [](Points2 p, const Normalization2& norm) {
                                        return thomas_chan(p, norm.centroid, norm.scale);
                                      });
   }
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     // Deliberately bypass the normalization: sums of the user's own coordinates. The circle is
     // then mapped into run_circle2_fit's normalized frame only so that its plausibility check
     // and denormalization apply; that round trip costs ~ε·offset, far below the raw sums' loss.

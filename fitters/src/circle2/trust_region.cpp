@@ -46,7 +46,7 @@ class GeometricResiduals final : public ceres::CostFunction {
 }  // namespace
 
 Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptions& options) {
-  return detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
+  return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit = detail::start_circle(p, norm, options.start);
     if (!fit.summary.output_written) return fit;
     const Eigen::Matrix2Xd q = norm.apply(p);

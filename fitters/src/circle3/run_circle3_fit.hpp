@@ -41,7 +41,7 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points, 3)) {
+  if (auto bad = check_points(points, kCircle3MinPoints)) {
     out.summary = *bad;
     return out;
   }

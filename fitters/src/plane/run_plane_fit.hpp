@@ -76,7 +76,7 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel) 
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points, 3)) {
+  if (auto bad = check_points(points, kPlaneMinPoints)) {
     out.summary = *bad;
     return out;
   }

@@ -29,6 +29,10 @@ struct Circle2Fit {
 // several threads at once, so it must be safe to call concurrently.
 using Circle2FitFn = std::function<Circle2Fit(Points2 points)>;
 
+// Three points determine a circle: the minimum of every built-in 2D fitter, passed to its
+// prologue and written in its registry descriptor from here (fewer give too_few_points).
+inline constexpr int kCircle2MinPoints = 3;
+
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
 enum class Circle2Start { hyper, taubin, kasa, pratt };
 

@@ -22,4 +22,8 @@ struct Circle3Fit {
   FitSummary summary;
 };
 
+// Three points determine a circle in space: the minimum of every built-in 3D circle fitter,
+// checked by its prologue and written in its registry descriptor from here.
+inline constexpr int kCircle3MinPoints = 3;
+
 }  // namespace arcid

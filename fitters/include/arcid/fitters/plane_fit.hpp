@@ -34,4 +34,8 @@ struct PlaneFit {
 // function or any callable with state. Empty: none.
 using PlaneFitFn = std::function<PlaneFit(Points3 points)>;
 
+// Three points not on one line determine a plane: the minimum of every built-in plane fitter,
+// checked by its prologue and written in its registry descriptor from here.
+inline constexpr int kPlaneMinPoints = 3;
+
 }  // namespace arcid

@@ -95,6 +95,14 @@ Circle2Fit run_circle2_fit(Points2 points, const Options& options, Eigen::Index 
   return run_circle2_fit(points, min_points, std::forward<Kernel>(kernel));
 }
 
+// The same with the minimum of every built-in fitter, kCircle2MinPoints (circle2_fit.hpp), the
+// count its registry descriptor states too.
+template <typename Options, typename Kernel>
+requires requires(const Options& o) { o.validate(); }
+Circle2Fit run_circle2_fit(Points2 points, const Options& options, Kernel&& kernel) {
+  return run_circle2_fit(points, options, kCircle2MinPoints, std::forward<Kernel>(kernel));
+}
+
 // The algebraic circle A·z + B·u + C·v + D = 0 (docs/methods.md §1.2) as a circle; NaN radius when
 // A = 0 or R² < 0 (rejected by plausible_normalized_circle).
 inline Circle2 circle_from_algebraic(const Eigen::Vector4d& coeffs) {
