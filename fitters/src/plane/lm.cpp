@@ -11,11 +11,8 @@
 namespace arcid {
 namespace {
 
-// Marquardt's λ schedule: ×10 on a rejected step, ÷10 on an accepted one. Once λ exceeds 1e12
-// the step is a gradient step shorter than 1e-12 of the gradient's scale: no decrease is possible
-// above rounding, so the iterate is the minimum to working precision.
+// Marquardt's start; the schedule is detail::kPlaneLmSchedule.
 constexpr double kInitialLambda = 1e-3;
-constexpr double kMaxLambda = 1e12;
 // ‖Jᵀd‖ ≤ 1e-13·‖J‖·‖d‖: the residual's component in the range of J is at the rounding level of
 // forming Jᵀd (≈ 1e-16·√m relative) times a margin; the plane is then located to ~κ·1e-13.
 constexpr double kGradientCosine = 1e-13;
@@ -29,7 +26,8 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
     const Eigen::Matrix3Xd& q = cloud.points;
     const double q_max = q.cwiseAbs().maxCoeff();
     auto [p, d, cost, converged] = detail::start_plane_iteration(q);
-    double lambda = kInitialLambda;
+    detail::LmDamping damping(kInitialLambda, detail::kPlaneLmSchedule);
+    using Trial = detail::LmDamping::Trial;
     int iterations = 0;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
@@ -43,8 +41,7 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
         converged = true;
         break;
       }
-      bool accepted = false;
-      while (!accepted && lambda <= kMaxLambda) {
+      const auto trial_step = [&](double lambda) {
         // Damped step as the least-squares solution of [Js; √λ I] δ = [−d; 0] (QR, no normal
         // equations): (JsᵀJs + λI) is singular along the gauge without the damping.
         Eigen::MatrixXd A(Js.rows() + 4, 4);
@@ -56,18 +53,16 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
         trial /= trial.norm();  // the gauge: d is unchanged by rescaling (A,B,C,D)
         const Eigen::VectorXd d_trial = detail::plane_distances(q, trial);
         const double cost_trial = d_trial.squaredNorm();
-        if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
-          accepted = true;
-          converged = cost_trial <= detail::kPlaneExactCost;
-          p = trial;
-          d = d_trial;
-          cost = cost_trial;
-          lambda = std::max(lambda / 10.0, 1e-12);
-        } else {
-          lambda *= 10.0;
+        if (!std::isfinite(cost_trial) || !detail::acceptable_cost(cost_trial, cost)) {
+          return Trial::rejected;
         }
-      }
-      if (!accepted) converged = true;  // λ exhausted: no descent above rounding
+        converged = cost_trial <= detail::kPlaneExactCost;
+        p = trial;
+        d = d_trial;
+        cost = cost_trial;
+        return Trial::accepted;
+      };
+      if (!damping.iterate(trial_step)) converged = true;  // λ exhausted: no descent above rounding
     }
     return detail::finish_iterative_plane(q, p, converged, "converged (Levenberg-Marquardt)",
                                           iterations, cost,
