@@ -55,6 +55,7 @@ arcid_add_test(test_experiments
           experiments/test_progress.cpp
           experiments/test_identification_study.cpp
           experiments/test_axis_methods.cpp
+          experiments/test_study_trials.cpp
   LIBS arcid::experiments)
 arcid_add_test(test_adversarial
   SOURCES experiments/test_adversarial.cpp experiments/test_adversarial_judge.cpp
@@ -89,6 +90,12 @@ arcid_add_test(test_reports
   SOURCES reports/test_findings.cpp reports/test_rank_correlation.cpp
   LIBS arcid::reports arcid::experiments)
 target_include_directories(test_reports PRIVATE ${PROJECT_SOURCE_DIR}/reports/src)
+# The rendered report's numbers against the fixture's CSV files (reads report.md only).
+arcid_add_test(test_report_rendering
+  SOURCES reports/test_report_rendering.cpp
+  LIBS arcid::reports)
+target_compile_definitions(test_report_rendering PRIVATE
+  ARCID_REPORT_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture")
 add_test(NAME reports.fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_report.sh $<TARGET_FILE:arcid>
           ${CMAKE_CURRENT_SOURCE_DIR}/reports/fixture)

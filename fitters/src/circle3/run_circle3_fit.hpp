@@ -32,6 +32,11 @@ struct Circle3KernelInput {
   Normalization3 normalization;
 };
 
+// The projected fit's kernel (projected.cpp): the points in coordinates of `in.plane`, fitted by
+// `circle2_fit` (nullptr: hyper), the circle mapped back. geometric3d starts from it on the plane
+// its prologue has already fitted.
+Circle3Fit project_and_fit_circle2(const Circle3KernelInput& in, const Circle2FitFn& circle2_fit);
+
 // `options.validate()` first (options out of range give invalid_options before the points are
 // read); the plane is fitted with `options.plane_fit`.
 template <typename Options, typename Kernel>
@@ -41,7 +46,13 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points, kCircle3MinPoints)) {
+  if (auto bad = check_points(points.cols(), true, kCircle3MinPoints)) {
+    out.summary = *bad;
+    return out;
+  }
+  // One pass for finiteness and the normalization.
+  const PointScan<3> scan = scan_points<3>(points);
+  if (auto bad = check_points(points.cols(), scan.all_finite, kCircle3MinPoints)) {
     out.summary = *bad;
     return out;
   }
@@ -50,7 +61,7 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = plane.summary;
     return out;
   }
-  const Circle3KernelInput input{points, plane.plane, compute_normalization<3>(points)};
+  const Circle3KernelInput input{points, plane.plane, scan.normalization};
   Circle3Fit fit = kernel(input);
   if (!fit.summary.output_written) {
     out.summary = fit.summary;
