@@ -147,24 +147,23 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
   if (fast) {
     out.fit = *fast;
   } else {
-    out.fit =
-        detail::run_circle2_fit(points, options, 3, [&](Points2 p, const Normalization2& norm) {
-          const Eigen::Index n = p.cols();
-          result.scale = norm.scale;
-          const double inv_scale = 1.0 / norm.scale;
-          const Eigen::Vector2d o = (p.col(origin_index) - norm.centroid) * inv_scale;
-          // Raw moments of w_i = (r², x, y, 1) about O: every sum of CIRCLF's S1…S9 (plus ⟨1⟩).
-          Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-          for (Eigen::Index i = 0; i < n; ++i) {
-            const double x = (p(0, i) - norm.centroid.x()) * inv_scale - o.x();
-            const double y = (p(1, i) - norm.centroid.y()) * inv_scale - o.y();
-            const Eigen::Vector4d w(x * x + y * y, x, y, 1.0);
-            M.selfadjointView<Eigen::Upper>().rankUpdate(w);
-          }
-          M = M.selfadjointView<Eigen::Upper>();
-          M /= static_cast<double>(n);
-          return solve_karimaki(M, o, p.col(n - 1) - p.col(0), options, result);
-        });
+    out.fit = detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
+      const Eigen::Index n = p.cols();
+      result.scale = norm.scale;
+      const double inv_scale = 1.0 / norm.scale;
+      const Eigen::Vector2d o = (p.col(origin_index) - norm.centroid) * inv_scale;
+      // Raw moments of w_i = (r², x, y, 1) about O: every sum of CIRCLF's S1…S9 (plus ⟨1⟩).
+      Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double x = (p(0, i) - norm.centroid.x()) * inv_scale - o.x();
+        const double y = (p(1, i) - norm.centroid.y()) * inv_scale - o.y();
+        const Eigen::Vector4d w(x * x + y * y, x, y, 1.0);
+        M.selfadjointView<Eigen::Upper>().rankUpdate(w);
+      }
+      M = M.selfadjointView<Eigen::Upper>();
+      M /= static_cast<double>(n);
+      return solve_karimaki(M, o, p.col(n - 1) - p.col(0), options, result);
+    });
   }
   if (!out.fit.summary.output_written) return out;
 

@@ -46,13 +46,13 @@ Circle3Fit run_circle3_fit(Points3 points, const Options& options, Kernel&& kern
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points.cols(), true, 3)) {
+  if (auto bad = check_points(points.cols(), true, kCircle3MinPoints)) {
     out.summary = *bad;
     return out;
   }
   // One pass for finiteness and the normalization.
   const PointScan<3> scan = scan_points<3>(points);
-  if (auto bad = check_points(points.cols(), scan.all_finite, 3)) {
+  if (auto bad = check_points(points.cols(), scan.all_finite, kCircle3MinPoints)) {
     out.summary = *bad;
     return out;
   }

@@ -90,13 +90,13 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel,
     out.summary = fit_failure(FitStatus::invalid_options, *bad);
     return out;
   }
-  if (auto bad = check_points(points.cols(), true, 3)) {
+  if (auto bad = check_points(points.cols(), true, kPlaneMinPoints)) {
     out.summary = *bad;
     return out;
   }
   // One pass for finiteness, normalization and the largest coordinate.
   const PointScan<3> scan = scan_points<3>(points);
-  if (auto bad = check_points(points.cols(), scan.all_finite, 3)) {
+  if (auto bad = check_points(points.cols(), scan.all_finite, kPlaneMinPoints)) {
     out.summary = *bad;
     return out;
   }
