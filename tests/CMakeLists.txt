@@ -28,7 +28,7 @@ arcid_add_test(test_kinematics_robot
   LIBS arcid::kinematics Boost::random)
 arcid_add_test(test_fitters_fit3d
   SOURCES fitters/test_fit3d_registry.cpp fitters/test_fit3d_noisy.cpp fitters/test_plane.cpp
-    fitters/test_observability.cpp
+    fitters/test_plane_streamed.cpp    fitters/test_observability.cpp
   LIBS arcid::fitters)
 arcid_add_test(test_fitters_options
   SOURCES fitters/test_options_validation.cpp

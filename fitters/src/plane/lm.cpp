@@ -25,21 +25,25 @@ constexpr double kResidualRounding = 16.0 * std::numeric_limits<double>::epsilon
 }  // namespace
 
 PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
-  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedCloud& cloud) {
-    const Eigen::Matrix3Xd& q = cloud.points;
-    const double q_max = q.cwiseAbs().maxCoeff();
-    auto [p, d, cost, converged] = detail::start_plane_iteration(q);
+  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedPoints& q) {
+    auto [p, cost, converged, q_max] = detail::start_plane_iteration(q);
     double lambda = kInitialLambda;
     int iterations = 0;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
-      const auto [J, h] = detail::scaled_plane_jacobian(q, p, options.column_scaling);
-      const Eigen::MatrixXd Js = J * h.asDiagonal();
+      // One pass: JᵀJ and Jᵀd; the n×4 J is never formed. The column norms of J are √(JᵀJ)_jj.
+      const auto [jtj, jtd] = detail::plane_normal_sums(q, p);
+      Eigen::Vector4d h = Eigen::Vector4d::Ones();
+      if (options.column_scaling) {
+        for (int j = 0; j < 4; ++j) h[j] = jtj(j, j) > 0.0 ? 1.0 / std::sqrt(jtj(j, j)) : 1.0;
+      }
+      // ‖J diag(h)‖_F² = Σ_j h_j²(JᵀJ)_jj.
+      const double js_norm = std::sqrt((h.array().square() * jtj.diagonal().array()).sum());
       // Optimality: the residual is orthogonal to the Jacobian's range (cosine test, free of
       // units), up to the rounding of d itself (floor). A small *step* is no test here: a large
       // λ makes every step small.
-      const double floor = kResidualRounding * std::sqrt(static_cast<double>(q.cols())) * q_max;
-      if ((Js.transpose() * d).norm() <= Js.norm() * (kGradientCosine * d.norm() + floor)) {
+      const double floor = kResidualRounding * std::sqrt(static_cast<double>(q.size())) * q_max;
+      if (h.cwiseProduct(jtd).norm() <= js_norm * (kGradientCosine * std::sqrt(cost) + floor)) {
         converged = true;
         break;
       }
@@ -50,12 +54,11 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
       // (d is unchanged along p) is fixed by a penalty ‖JᵀJ‖·p̂p̂ᵀ, which changes no residual.
       // Normal equations suffice: the step's accuracy sets only the speed of convergence, and the
       // minimum is decided by the cosine test on Jᵀd above.
-      const Eigen::Vector4d jtd = J.transpose() * d;
       const double g = p.head<3>().norm();
       Eigen::Vector4d v;
       v << p.head<3>() / g, 0.0;
       const Eigen::Vector4d m = g * jtd + cost * v;
-      Eigen::Matrix4d hessian = J.transpose() * J;
+      Eigen::Matrix4d hessian = jtj;
       const Eigen::Vector4d p_hat = p / p.norm();
       hessian += hessian.norm() * p_hat * p_hat.transpose();
       hessian +=
@@ -75,13 +78,11 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
         const Eigen::Vector4d step = h.asDiagonal() * llt.solve(-scaled_gradient);
         Eigen::Vector4d trial = p + step;
         trial /= trial.norm();  // the gauge: d is unchanged by rescaling (A,B,C,D)
-        const Eigen::VectorXd d_trial = detail::plane_distances(q, trial);
-        const double cost_trial = d_trial.squaredNorm();
+        const double cost_trial = detail::plane_cost(q, trial);
         if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
           accepted = true;
           converged = cost_trial <= detail::kPlaneExactCost;
           p = trial;
-          d = d_trial;
           cost = cost_trial;
           lambda = std::max(lambda / 10.0, 1e-12);
         } else {

@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/core/points.hpp"
@@ -33,43 +34,69 @@ struct PlaneKernelResult {
   int jacobian_rank = 0;
 };
 
+// The normalized points q_i = (p_i − centroid)/scale of the input, read in place: the iterative
+// kernels pass over them once per sum instead of holding a normalized copy.
+struct NormalizedPoints {
+  Points3 points;
+  Normalization3 normalization;
+  [[nodiscard]] Eigen::Index size() const { return points.cols(); }
+  [[nodiscard]] Eigen::Vector3d operator[](Eigen::Index i) const {
+    return (points.col(i) - normalization.centroid) / normalization.scale;
+  }
+};
+
 // The plane through three well-spread data points: the first, the one farthest from it, and the
 // one farthest from the line through those two (a deterministic start for the iterative fits
 // that does not depend on the SVD solution). Non-degenerate whenever the cloud is not collinear.
-Eigen::Vector4d three_point_plane(const Eigen::Matrix3Xd& points);
+Eigen::Vector4d three_point_plane(const NormalizedPoints& q);
 
-// The distances d_i of eq. 10 for (A, B, C, D) (any scale).
-Eigen::VectorXd plane_distances(const Eigen::Matrix3Xd& points, const Eigen::Vector4d& abcd);
+// Σ d_i² of the distances d_i of eq. 10 for (A, B, C, D) (any scale).
+double plane_cost(const NormalizedPoints& q, const Eigen::Vector4d& abcd);
 
 // The state both iterative plane kernels (lm, tsvd-gn) start from: the three-point plane, its
-// distances and cost, and whether that plane already interpolates the points.
+// cost, whether that plane already interpolates the points, and max |q_ij|.
 struct PlaneIterate {
   Eigen::Vector4d abcd;
-  Eigen::VectorXd distances;
   double cost = 0;
   bool converged = false;
+  double max_abs_coordinate = 0;
 };
-PlaneIterate start_plane_iteration(const Eigen::Matrix3Xd& points);
+PlaneIterate start_plane_iteration(const NormalizedPoints& q);
 
-// The Jacobian of the distances at `abcd` and its column scales h (all 1 without scaling): the
-// iterations work with J·diag(h) and map their steps back through h.
-struct ScaledPlaneJacobian {
-  Eigen::MatrixXd J;  // unscaled
-  Eigen::VectorXd h;
+// JᵀJ and Jᵀd of the distances' n×4 Jacobian J at `abcd`, in one pass without forming J.
+struct PlaneNormalSums {
+  Eigen::Matrix4d jtj;
+  Eigen::Vector4d jtd;
 };
-ScaledPlaneJacobian scaled_plane_jacobian(const Eigen::Matrix3Xd& points,
-                                          const Eigen::Vector4d& abcd, bool column_scaling);
+PlaneNormalSums plane_normal_sums(const NormalizedPoints& q, const Eigen::Vector4d& abcd);
+
+// J = Q R (R upper triangular, 4×4) and Qᵀd, accumulated one row at a time by Givens rotations:
+// R has J's singular values, right singular vectors and column norms, and u_jᵀd of the thin SVD
+// J = U Σ Vᵀ is (U_R)_jᵀ Qᵀd for R = U_R Σ Vᵀ, to backward-stable accuracy (normal equations
+// would square the condition number, which the truncation of eq. 9 at √ε·σ₁ cannot afford).
+struct PlaneQr {
+  Eigen::Matrix4d r;
+  Eigen::Vector4d qtd;
+};
+PlaneQr plane_qr(const NormalizedPoints& q, const Eigen::Vector4d& abcd);
 
 // The result of an iterative plane kernel at its last iterate `abcd`: the rank of the
-// identification Jacobian there (analysed with `jacobian`), and ok with `converged_message`, or
-// max_iterations when it did not converge.
-PlaneKernelResult finish_iterative_plane(const Eigen::Matrix3Xd& points,
-                                         const Eigen::Vector4d& abcd, bool converged,
-                                         std::string_view converged_message, int iterations,
-                                         double cost, const ObservabilityOptions& jacobian);
+// identification Jacobian there (analysed with `jacobian`, on R of its QR, which has the same
+// column norms and singular values), and ok with `converged_message`, or max_iterations when it
+// did not converge.
+PlaneKernelResult finish_iterative_plane(const NormalizedPoints& q, const Eigen::Vector4d& abcd,
+                                         bool converged, std::string_view converged_message,
+                                         int iterations, double cost,
+                                         const ObservabilityOptions& jacobian);
 
 // The plane fit in the input frame from a kernel's result in normalized coordinates.
 PlaneFit plane_from_kernel(const PlaneKernelResult& k, const Normalization3& norm);
+
+// True when the eigenvalues λ₁ ≤ λ₂ ≤ λ₃ of the centred scatter show λ₂ ≥ kStreamedNonCollinear·λ₃,
+// i.e. σ₂/σ₁ ≥ 1e-6 for the centred data: forming the scatter errs by ~32ε·λ₃ ≈ 7e-15·λ₃, far
+// below that, so σ₂/σ₁ is certainly above kCollinearRatio and the SVD check would pass too.
+inline constexpr double kStreamedNonCollinear = 1e-12;
+bool scatter_rules_out_collinear(Points3 points, const Normalization3& normalization);
 
 // A kernel that needs no NormalizedCloud: given the points and their normalization (after the
 // coincidence check), it returns a result or, when it cannot vouch for one, nothing, and the
@@ -108,6 +135,14 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel,
   if (const std::optional<PlaneKernelResult> fast = fast_path(points, norm)) {
     return plane_from_kernel(*fast, norm);
   }
+  // A streamed kernel reads the points in place; the copy and its SVD are needed only when the
+  // scatter cannot rule out a collinear cloud.
+  constexpr bool streamed = std::is_invocable_v<Kernel&, const NormalizedPoints&>;
+  if constexpr (streamed) {
+    if (scatter_rules_out_collinear(points, norm)) {
+      return plane_from_kernel(kernel(NormalizedPoints{points, norm}), norm);
+    }
+  }
   NormalizedCloud cloud;
   cloud.points = norm.apply(points);
   const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(cloud.points, Eigen::ComputeFullU);
@@ -118,7 +153,11 @@ PlaneFit run_plane_fit(Points3 points, const Options& options, Kernel&& kernel,
                               "points are collinear: the plane through them is not unique");
     return out;
   }
-  return plane_from_kernel(kernel(cloud), norm);
+  if constexpr (streamed) {
+    return plane_from_kernel(kernel(NormalizedPoints{points, norm}), norm);
+  } else {
+    return plane_from_kernel(kernel(cloud), norm);
+  }
 }
 
 }  // namespace arcid::detail

@@ -17,33 +17,37 @@ constexpr int kMaxHalvings = 20;
 }  // namespace
 
 PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
-  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedCloud& cloud) {
-    const Eigen::Matrix3Xd& q = cloud.points;
-    auto [p, d, cost, converged] = detail::start_plane_iteration(q);
+  return detail::run_plane_fit(points, options, [&options](const detail::NormalizedPoints& q) {
+    const detail::PlaneIterate start = detail::start_plane_iteration(q);
+    Eigen::Vector4d p = start.abcd;
+    double cost = start.cost;
+    bool converged = start.converged;
     int iterations = 0;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
-      const auto [J, h] = detail::scaled_plane_jacobian(q, p, options.column_scaling);
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J * h.asDiagonal(),
-                                                  Eigen::ComputeThinU | Eigen::ComputeThinV);
-      const Eigen::VectorXd& s = svd.singularValues();
+      // One pass: J = Q R and Qᵀd. J diag(h) = Q (R diag(h)) = (Q U_R) Σ Vᵀ, so σ_j and v_j are
+      // those of R diag(h), u_jᵀd = (U_R)_jᵀ Qᵀd, and h (1/column norms) is read off R.
+      const auto [r, qtd] = detail::plane_qr(q, p);
+      const Eigen::Vector4d h =
+          options.column_scaling ? Eigen::Vector4d(column_scales(r)) : Eigen::Vector4d::Ones();
+      const Eigen::JacobiSVD<Eigen::Matrix4d> svd(r * h.asDiagonal(),
+                                                  Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Eigen::Vector4d& s = svd.singularValues();
       // Eq. 9 with 1/σ_j := 0 below the threshold; Δf = −d.
       Eigen::Vector4d scaled_step = Eigen::Vector4d::Zero();
       for (Eigen::Index j = 0; j < s.size(); ++j) {
         if (!(s[j] > options.relative_threshold * s[0])) continue;
-        scaled_step -= (svd.matrixU().col(j).dot(d) / s[j]) * svd.matrixV().col(j);
+        scaled_step -= (svd.matrixU().col(j).dot(qtd) / s[j]) * svd.matrixV().col(j);
       }
       const Eigen::Vector4d step = h.asDiagonal() * scaled_step;
       double t = 1.0;
       bool descended = false;
       for (int halving = 0; halving <= kMaxHalvings; ++halving, t *= 0.5) {
         const Eigen::Vector4d trial = p + t * step;
-        const Eigen::VectorXd d_trial = detail::plane_distances(q, trial);
-        const double cost_trial = d_trial.squaredNorm();
+        const double cost_trial = detail::plane_cost(q, trial);
         if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
           descended = true;
           p = trial;
-          d = d_trial;
           cost = cost_trial;
           break;
         }
