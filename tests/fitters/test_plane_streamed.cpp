@@ -29,7 +29,9 @@ namespace {
 // SVD of J): ~1e-16·√n relative per iteration. On a well-posed cloud each iteration contracts
 // such a perturbation, and both stop at a relative step of 1e-12 (tsvd-gn) or a gradient cosine
 // of 1e-13 (lm), so the planes agree to the stopping accuracy: 1e-12 rad on the normal and
-// 1e-12 of the spread on the offset. A larger gap would mean a different iteration.
+// 1e-12 of the spread on the offset (plus the offset's own rounding, ~ε of the centroid's
+// distance from the origin). Measured: ~1e-15 relative, with equal iteration counts; a larger gap
+// would mean a different iteration.
 constexpr double kStreamedAgreement = 1e-12;
 
 struct ReferencePlane {
@@ -176,7 +178,8 @@ void expect_same_plane(const PlaneFit& fit, const ReferencePlane& ref, int refer
   const Eigen::Vector3d& fn = fit.plane.normal;
   EXPECT_LE(std::atan2(fn.cross(expected.normal).norm(), fn.dot(expected.normal)),
             kStreamedAgreement);
-  EXPECT_NEAR(fit.plane.offset, expected.offset, kStreamedAgreement * norm.scale);
+  EXPECT_NEAR(fit.plane.offset, expected.offset,
+              kStreamedAgreement * (norm.scale + norm.centroid.norm()));
   EXPECT_EQ(fit.summary.iterations, reference_iterations);
 }
 
