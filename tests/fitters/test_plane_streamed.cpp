@@ -13,6 +13,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "arcid/core/normalize.hpp"
 #include "arcid/fitters/observability.hpp"
@@ -72,13 +73,23 @@ Eigen::Vector4d three_point_start(const Eigen::Matrix3Xd& q) {
 
 bool acceptable(double trial, double cost) { return trial <= cost * (1.0 + 1e-13); }
 
+// The distances, F and whether the start already interpolates the points.
+struct ReferenceState {
+  Eigen::VectorXd d;
+  double cost;
+  bool converged;
+};
+ReferenceState start_state(const Eigen::Matrix3Xd& q, const Eigen::Vector4d& p) {
+  Eigen::VectorXd d = distances(q, p);
+  const double cost = d.squaredNorm();
+  return {std::move(d), cost, cost <= 1e-28};
+}
+
 // Levenberg–Marquardt on the Newton Hessian, as documented in fitters/src/plane/lm.cpp.
 ReferencePlane reference_lm(const Eigen::Matrix3Xd& q, const PlaneLmOptions& options) {
   ReferencePlane out{three_point_start(q)};
   Eigen::Vector4d& p = out.abcd;
-  Eigen::VectorXd d = distances(q, p);
-  double cost = d.squaredNorm();
-  bool converged = cost <= 1e-28;
+  auto [d, cost, converged] = start_state(q, p);
   const double floor = 16.0 * std::numeric_limits<double>::epsilon() *
                        std::sqrt(static_cast<double>(q.cols())) * q.cwiseAbs().maxCoeff();
   double lambda = 1e-3;
@@ -133,9 +144,7 @@ ReferencePlane reference_lm(const Eigen::Matrix3Xd& q, const PlaneLmOptions& opt
 ReferencePlane reference_tsvd_gn(const Eigen::Matrix3Xd& q, const PlaneTsvdGnOptions& options) {
   ReferencePlane out{three_point_start(q)};
   Eigen::Vector4d& p = out.abcd;
-  Eigen::VectorXd d = distances(q, p);
-  double cost = d.squaredNorm();
-  bool converged = cost <= 1e-28;
+  auto [d, cost, converged] = start_state(q, p);
   while (!converged && out.iterations < options.max_iterations) {
     ++out.iterations;
     const Eigen::MatrixXd J = jacobian(q, p);

@@ -33,10 +33,7 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
       ++iterations;
       // One pass: JᵀJ and Jᵀd; the n×4 J is never formed. The column norms of J are √(JᵀJ)_jj.
       const auto [jtj, jtd] = detail::plane_normal_sums(q, p);
-      Eigen::Vector4d h = Eigen::Vector4d::Ones();
-      if (options.column_scaling) {
-        for (int j = 0; j < 4; ++j) h[j] = jtj(j, j) > 0.0 ? 1.0 / std::sqrt(jtj(j, j)) : 1.0;
-      }
+      const Eigen::Vector4d h = detail::plane_column_scales(jtj.diagonal(), options.column_scaling);
       // ‖J diag(h)‖_F² = Σ_j h_j²(JᵀJ)_jj.
       const double js_norm = std::sqrt((h.array().square() * jtj.diagonal().array()).sum());
       // Optimality: the residual is orthogonal to the Jacobian's range (cosine test, free of

@@ -93,6 +93,16 @@ PlaneNormalSums plane_normal_sums(const NormalizedPoints& q, const Eigen::Vector
   return s;
 }
 
+Eigen::Vector4d plane_column_scales(const Eigen::Vector4d& squared_column_norms,
+                                    bool column_scaling) {
+  Eigen::Vector4d h = Eigen::Vector4d::Ones();
+  if (!column_scaling) return h;
+  for (int j = 0; j < 4; ++j) {
+    if (squared_column_norms[j] > 0.0) h[j] = 1.0 / std::sqrt(squared_column_norms[j]);
+  }
+  return h;
+}
+
 PlaneQr plane_qr(const NormalizedPoints& q, const Eigen::Vector4d& abcd) {
   Eigen::Matrix<double, 4, 5> rq = Eigen::Matrix<double, 4, 5>::Zero();  // [R | Qᵀd]
   visit_plane_rows(q, abcd, [&rq](Eigen::Matrix<double, 5, 1> row) {

@@ -70,6 +70,11 @@ struct PlaneNormalSums {
 };
 PlaneNormalSums plane_normal_sums(const NormalizedPoints& q, const Eigen::Vector4d& abcd);
 
+// The column scales h_j = 1/‖J_j‖ of eq. 8 (1 for a zero column; all 1 without scaling) from
+// the squared column norms, as column_scales() without allocating.
+Eigen::Vector4d plane_column_scales(const Eigen::Vector4d& squared_column_norms,
+                                    bool column_scaling);
+
 // J = Q R (R upper triangular, 4×4) and Qᵀd, accumulated one row at a time by Givens rotations:
 // R has J's singular values, right singular vectors and column norms, and u_jᵀd of the thin SVD
 // J = U Σ Vᵀ is (U_R)_jᵀ Qᵀd for R = U_R Σ Vᵀ, to backward-stable accuracy (normal equations

@@ -28,8 +28,8 @@ PlaneFit fit_plane_tsvd_gn(Points3 points, const PlaneTsvdGnOptions& options) {
       // One pass: J = Q R and Qᵀd. J diag(h) = Q (R diag(h)) = (Q U_R) Σ Vᵀ, so σ_j and v_j are
       // those of R diag(h), u_jᵀd = (U_R)_jᵀ Qᵀd, and h (1/column norms) is read off R.
       const auto [r, qtd] = detail::plane_qr(q, p);
-      const Eigen::Vector4d h =
-          options.column_scaling ? Eigen::Vector4d(column_scales(r)) : Eigen::Vector4d::Ones();
+      const Eigen::Vector4d h = detail::plane_column_scales(r.colwise().squaredNorm().transpose(),
+                                                            options.column_scaling);
       const Eigen::JacobiSVD<Eigen::Matrix4d> svd(r * h.asDiagonal(),
                                                   Eigen::ComputeFullU | Eigen::ComputeFullV);
       const Eigen::Vector4d& s = svd.singularValues();
