@@ -40,14 +40,34 @@ inline FitSummary runaway_to_line(int iterations) {
                      iterations);
 }
 
-// Levenberg–Marquardt damping for the geometric circle fits (lm, chernov-lesort), whose normal
-// matrix JᵀJ/n has O(1) entries in normalized coordinates: after a rejected step λ ×10, after an
-// accepted one λ ×0.04 of the accepted λ (Chernov's schedule).
+// A Levenberg–Marquardt λ schedule: after a rejected step λ ×10, after an accepted one λ ×`shrink`
+// (kept at least `min_lambda`, so a long run of accepted steps cannot underflow λ to 0, where ×10
+// would never grow it); no step is tried beyond `max_lambda`.
+struct LmSchedule {
+  double shrink;
+  double min_lambda;
+  double max_lambda;
+};
+
+// Chernov's, for the geometric circle fits (lm, chernov-lesort), whose normal matrix JᵀJ/n has
+// O(1) entries in normalized coordinates: ×0.04 after an accepted step. Beyond λ = 1e16,
+// (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F; below 1e-20, ε² of
+// the O(1) entries, λ is no damping at all.
+inline constexpr LmSchedule kCircleLmSchedule{0.04, 1e-20, 1e16};
+
+// Marquardt's, for the plane fit (‖(A,B,C,D)‖ = 1, scaled Jacobian columns): ×0.1 after an
+// accepted step. Once λ exceeds 1e12 the step is a gradient step shorter than 1e-12 of the
+// gradient's scale: no decrease is possible above rounding, the iterate is the minimum to working
+// precision.
+inline constexpr LmSchedule kPlaneLmSchedule{0.1, 1e-12, 1e12};
+
+// The damping of one LM run under a schedule (the same loop for every LM fit of the library).
 class LmDamping {
  public:
   // A user's λ ≤ 0 (or NaN) would stay 0 under the ×10 retries: it starts at the floor instead.
-  explicit LmDamping(double initial_lambda)
-      : lambda_(initial_lambda > kMinLambda ? initial_lambda : kMinLambda) {}
+  explicit LmDamping(double initial_lambda, LmSchedule schedule = kCircleLmSchedule)
+      : schedule_(schedule),
+        lambda_(initial_lambda > schedule.min_lambda ? initial_lambda : schedule.min_lambda) {}
 
   // What one trial step at a given λ achieved.
   enum class Trial {
@@ -56,18 +76,18 @@ class LmDamping {
     unresolvable,  // F cannot judge the step, nor the gradient accept it: no larger λ helps
   };
 
-  // One iteration: `trial(λ)` for λ, 10λ, … up to kMaxLambda until one is accepted. Returns
+  // One iteration: `trial(λ)` for λ, 10λ, … up to max_lambda until one is accepted. Returns
   // false when none is: no step decreases F in floating point, the iterate is a minimum to
-  // rounding. Stopping at the first unresolvable trial instead of climbing to kMaxLambda saves
+  // rounding. Stopping at the first unresolvable trial instead of climbing to max_lambda saves
   // up to ~20 passes over the points at the end of every fit whose gradient test is out of
   // reach, and changes nothing else: a larger λ only shortens the step further.
   template <typename TrialStep>
   bool iterate(TrialStep&& trial) {
-    for (; lambda_ <= kMaxLambda; lambda_ *= 10.0) {
+    for (; lambda_ <= schedule_.max_lambda; lambda_ *= 10.0) {
       const Trial t = trial(lambda_);
       if (t == Trial::unresolvable) return false;
       if (t == Trial::accepted) {
-        lambda_ = std::max(lambda_ * 0.04, kMinLambda);
+        lambda_ = std::max(lambda_ * schedule_.shrink, schedule_.min_lambda);
         return true;
       }
     }
@@ -75,11 +95,7 @@ class LmDamping {
   }
 
  private:
-  // λ beyond which (JᵀJ/n + λI)⁻¹ ≈ I/λ and the step is a gradient step too short to change F.
-  static constexpr double kMaxLambda = 1e16;
-  // λ below ε² of JᵀJ/n's O(1) entries is no damping at all. The floor keeps a long run of
-  // accepted steps (×0.04 each) from underflowing λ to 0, where ×10 would never grow it.
-  static constexpr double kMinLambda = 1e-20;
+  LmSchedule schedule_;
   double lambda_;
 };
 

@@ -5,17 +5,13 @@
 #include <limits>
 
 #include "../iteration.hpp"
-#include "arcid/fitters/observability.hpp"
 #include "run_plane_fit.hpp"
 
 namespace arcid {
 namespace {
 
-// Marquardt's λ schedule: ×10 on a rejected step, ÷10 on an accepted one. Once λ exceeds 1e12
-// the step is a gradient step shorter than 1e-12 of the gradient's scale: no decrease is possible
-// above rounding, so the iterate is the minimum to working precision.
+// Marquardt's λ schedule (kPlaneLmSchedule) from this λ.
 constexpr double kInitialLambda = 1e-3;
-constexpr double kMaxLambda = 1e12;
 // ‖Jᵀd‖ ≤ 1e-13·‖J‖·‖d‖: the residual's component in the range of J is at the rounding level of
 // forming Jᵀd (≈ 1e-16·√m relative) times a margin; the plane is then located to ~κ·1e-13.
 constexpr double kGradientCosine = 1e-13;
@@ -26,8 +22,13 @@ constexpr double kResidualRounding = 16.0 * std::numeric_limits<double>::epsilon
 
 PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
   return detail::run_plane_fit(points, options, [&options](const detail::NormalizedPoints& q) {
-    auto [p, cost, converged, q_max] = detail::start_plane_iteration(q);
-    double lambda = kInitialLambda;
+    // Named copies, not a structured binding: the trial step below captures them (clang 14).
+    const detail::PlaneIterate start = detail::start_plane_iteration(q);
+    Eigen::Vector4d p = start.abcd;
+    double cost = start.cost;
+    bool converged = start.converged;
+    const double q_max = start.max_abs_coordinate;
+    detail::LmDamping damping(kInitialLambda, detail::kPlaneLmSchedule);
     int iterations = 0;
     while (!converged && iterations < options.max_iterations) {
       ++iterations;
@@ -63,29 +64,25 @@ PlaneFit fit_plane_lm(Points3 points, const PlaneLmOptions& options) {
       hessian.topLeftCorner<3, 3>().diagonal().array() -= cost / (g * g);
       const Eigen::Matrix4d scaled = h.asDiagonal() * hessian * h.asDiagonal();
       const Eigen::Vector4d scaled_gradient = h.asDiagonal() * jtd;
-      bool accepted = false;
-      while (!accepted && lambda <= kMaxLambda) {
+      const bool accepted = damping.iterate([&](double lambda) {
         Eigen::Matrix4d damped = scaled;
         damped.diagonal().array() += lambda;
         const Eigen::LLT<Eigen::Matrix4d> llt(damped);
         if (llt.info() != Eigen::Success) {  // not positive definite far from the minimum
-          lambda *= 10.0;
-          continue;
+          return detail::LmDamping::Trial::rejected;
         }
         const Eigen::Vector4d step = h.asDiagonal() * llt.solve(-scaled_gradient);
         Eigen::Vector4d trial = p + step;
         trial /= trial.norm();  // the gauge: d is unchanged by rescaling (A,B,C,D)
         const double cost_trial = detail::plane_cost(q, trial);
-        if (std::isfinite(cost_trial) && detail::acceptable_cost(cost_trial, cost)) {
-          accepted = true;
-          converged = cost_trial <= detail::kPlaneExactCost;
-          p = trial;
-          cost = cost_trial;
-          lambda = std::max(lambda / 10.0, 1e-12);
-        } else {
-          lambda *= 10.0;
+        if (!std::isfinite(cost_trial) || !detail::acceptable_cost(cost_trial, cost)) {
+          return detail::LmDamping::Trial::rejected;
         }
-      }
+        converged = cost_trial <= detail::kPlaneExactCost;
+        p = trial;
+        cost = cost_trial;
+        return detail::LmDamping::Trial::accepted;
+      });
       if (!accepted) converged = true;  // λ exhausted: no descent above rounding
     }
     return detail::finish_iterative_plane(q, p, converged, "converged (Levenberg-Marquardt)",
