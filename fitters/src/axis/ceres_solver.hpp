@@ -6,8 +6,8 @@
 namespace arcid::detail {
 
 // On normalized data (all quantities O(1)) a relative cost change of 1e-15 and a max-norm
-// gradient and step of 1e-14 are at the rounding level of a sum of O(n) unit-size squares (as
-// geometric3d's), so the minimum is located as well as doubles allow. Silent, one thread.
+// gradient and step of 1e-14 are at the rounding level of a sum of O(n) unit-size squares, so
+// the minimum is located as well as doubles allow. Silent, one thread.
 inline ceres::Solver::Options least_squares_options(ceres::LinearSolverType linear_solver,
                                                     int max_iterations) {
   ceres::Solver::Options options;

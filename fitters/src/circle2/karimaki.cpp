@@ -141,7 +141,7 @@ KarimakiFit fit_circle_karimaki_with_covariance(Points2 points,
   const Eigen::Index origin_index = points.cols() / 3;
   KarimakiFit out;
   std::optional<Circle2Fit> fast;
-  if (!options.validate() && points.cols() >= 3) {
+  if (!options.validate() && points.cols() >= kCircle2MinPoints) {
     fast = one_pass_karimaki(points, origin_index, options, result);
   }
   if (fast) {

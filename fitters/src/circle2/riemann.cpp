@@ -21,10 +21,6 @@ constexpr const char* kOnePassMessage = "closed form (sphere plane, one pass)";
 Circle2Fit fit_circle_riemann(Points2 points, const Circle2RiemannOptions& options) {
   return detail::run_circle2_fit(points, options, [&](Points2 p, const Normalization2& norm) {
     Circle2Fit fit;
-    if (!(options.mean_square_radius > 0.0) || !std::isfinite(options.mean_square_radius)) {
-      fit.summary = fit_failure(FitStatus::numerical_failure, "mean_square_radius must be > 0");
-      return fit;
-    }
     // Normalized points have ⟨z⟩ = 1; shrink them to the requested ⟨z⟩.
     const double k = std::sqrt(options.mean_square_radius);
     const double inv_scale = k / norm.scale;

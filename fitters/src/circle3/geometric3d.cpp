@@ -158,10 +158,11 @@ double gradient_size(const Vector6d& jtr, double r) {
 // eigenvalue of JᵀJ/n). Where it is out of reach, the LM damping ends the fit once no step can
 // decrease F at the rounding level.
 constexpr double kGradientTolerance = 1e-12;
-// Initial LM damping on the Jacobi-scaled normal matrix (unit diagonal), as lm's in 2D.
+// Initial damping of the scaled Hessian (diagonal ≈ 1 near a small-residual minimum), as lm's
+// in 2D.
 constexpr double kInitialLambda = 0.01;
 
-enum class Outcome { gradient, no_descent, cap, runaway };
+enum class Outcome { gradient, no_descent, cap, runaway, non_finite };
 
 struct Solution {
   Circle3State state;
@@ -170,17 +171,22 @@ struct Solution {
   Outcome outcome = Outcome::cap;
 };
 
-// Levenberg–Marquardt on (c, n, R) from `start`: each trial is one pass (its pass is the next
-// iteration's if accepted). The normal matrix is solved Jacobi-scaled, (D⁻¹AD⁻¹ + λI)D δ = −D⁻¹g
-// with D = diag(A)^½, which makes λ independent of the parameters' units (the turns' column
-// grows like R). Normal equations, not QR: the step's accuracy only sets the speed of
+// Damped Newton on (c, n, R) from `start`, with Marquardt's damping of the full Hessian H: each
+// trial is one pass (its pass is the next iteration's if accepted). The system is solved scaled,
+// (DHD + λI) D⁻¹δ = −Dg with D = diag(JᵀJ)^−½, which makes λ independent of the parameters'
+// units (the turns' column grows like R). Normal equations, not QR: the step's accuracy only sets the speed of
 // convergence; the minimum is fixed by the gradient test, whose sums are formed from the
 // residuals directly.
-Solution solve_lm(Points3 points, const Normalization3& norm, const Circle3State& start,
+Solution solve_damped_newton(Points3 points, const Normalization3& norm, const Circle3State& start,
                   int max_iterations) {
   Solution sol;
   sol.state = start;
   Circle3Pass pass = circle3_pass(points, norm, start);
+  if (!std::isfinite(pass.cost) || !pass.jtr.allFinite()) {
+    sol.cost = pass.cost;
+    sol.outcome = Outcome::non_finite;
+    return sol;
+  }
   const auto n = static_cast<double>(points.cols());
   detail::LmDamping damping(kInitialLambda);
   using Trial = detail::LmDamping::Trial;
@@ -223,10 +229,12 @@ Solution solve_lm(Points3 points, const Normalization3& norm, const Circle3State
 }
 
 // Σ dist² of the normalized points (centroid 0) to their best straight line in space: the
-// scatter Σ q qᵀ minus its largest eigenvalue. One pass, no copy of the points.
+// scatter Σ q qᵀ minus its largest eigenvalue. One pass, no copy of the points. NaN when the
+// eigensolver fails (a non-finite scatter).
 double best_line_cost(Points3 points, const Normalization3& norm) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(detail::normalized_scatter(points, norm),
                                                            Eigen::EigenvaluesOnly);
+  if (eig.info() != Eigen::Success) return kNaN;
   return eig.eigenvalues()[0] + eig.eigenvalues()[1];
 }
 
@@ -244,7 +252,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
       if (!start.summary.output_written) return start.summary;
       const Circle3State from{(start.circle.center - norm.centroid) / norm.scale,
                               start.circle.normal.normalized(), start.circle.radius / norm.scale};
-      s = solve_lm(in.points, norm, from, options.max_iterations);
+      s = solve_damped_newton(in.points, norm, from, options.max_iterations);
       return start.summary;
     };
     Solution best;
@@ -253,12 +261,22 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
       fit.summary = start;
       return fit;
     }
+    if (best.outcome == Outcome::non_finite) {
+      fit.summary = fit_failure(FitStatus::numerical_failure,
+                                "the cost at the start circle is not finite", best.iterations);
+      return fit;
+    }
     // As in 2D (circle2/geometric.hpp, no_better_than_line): from a start on the wrong side
     // of a flat sample (Chernov's W example) the iteration runs away towards the best line,
     // with F decreasing to the line's cost. A result no better than the line is retried once
     // from the Chernov–Lesort fit in the plane, which reaches the other side; if that is no
     // better either, the points are line-like and no finite circle is reported.
     const double line_cost = best_line_cost(in.points, norm);
+    if (std::isnan(line_cost)) {
+      fit.summary = fit_failure(FitStatus::numerical_failure,
+                                "no eigen-decomposition of the points' scatter", best.iterations);
+      return fit;
+    }
     const auto line_like = [&](const Solution& s) {
       return s.outcome == Outcome::runaway || !(s.cost < line_cost);
     };
@@ -289,7 +307,8 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
             fit_success("converged (no step decreases F in floating point)", iterations, best.cost);
         break;
       case Outcome::cap:
-      case Outcome::runaway:  // not reached: a runaway is line-like
+      case Outcome::runaway:     // not reached: a runaway is line-like
+      case Outcome::non_finite:  // not reached: returned above, or line-like (NaN cost)
         fit.summary = fit_success("iteration limit reached", iterations, best.cost,
                                   FitStatus::max_iterations);
     }

@@ -15,7 +15,7 @@ constexpr double kInitialLambda = 1e-3;
 // ‖Jᵀd‖ ≤ 1e-13·‖J‖·‖d‖: the residual's component in the range of J is at the rounding level of
 // forming Jᵀd (≈ 1e-16·√m relative) times a margin; the plane is then located to ~κ·1e-13.
 constexpr double kGradientCosine = 1e-13;
-// Each d_i is computed with an error of a few ulps of max|q| (‖(A,B,C,D)‖ = 1): 16ε.
+// Each d_i is computed with an error of a few ulps of max|q| (the coefficients are O(1)): 16ε.
 constexpr double kResidualRounding = 16.0 * std::numeric_limits<double>::epsilon();
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "arcid/fitters/plane/svd.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "../scatter.hpp"
 #include "run_plane_fit.hpp"
