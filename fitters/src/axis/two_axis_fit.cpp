@@ -243,7 +243,7 @@ AxisFit fit_axis_two_axis(const AxisInput& input, const TwoAxisFitOptions& optio
     starts.push_back({b1, *single});
   }
   // Every start gets a short run; only the lowest cost goes on to convergence (the starts that
-  // lose rarely overtake after kScreenIterations, and finishing them all cost 5× the work).
+  // lose rarely overtake after kScreenIterations, and finishing them all cost 6× the work).
   constexpr int kScreenIterations = 20;
   const int screen = std::min(kScreenIterations, options.max_iterations);
   Geometry best;

@@ -28,7 +28,7 @@ struct TwoAxisFitOptions {
 // angles follow in closed form and the axis points by linear least squares. Further starts
 // replace either direction by the sara and the mfha axis. Each start runs 20 iterations and the
 // lowest cost goes on to convergence (the 2R cost has local minima, but a start that trails after
-// 20 iterations rarely wins; finishing every start cost 5× as much). Needs ≥ 3
+// 20 iterations rarely wins; finishing every start cost 6× as much). Needs ≥ 3
 // non-collinear distal markers and ≥ 9 kept frames; degenerate_input when the motion does not
 // move both joints (the null space is not one-dimensional).
 //
