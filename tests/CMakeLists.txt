@@ -45,7 +45,11 @@ arcid_add_test(test_interchange
   LIBS arcid::interchange)
 
 add_subdirectory(apps)
-add_subdirectory(install)
+# The consumer example runs its method's benchmark through arcid::bench, which the sanitize
+# preset does not build.
+if(ARCID_BUILD_BENCH)
+  add_subdirectory(install)
+endif()
 if(ARCID_PYTHON_ENABLED AND ARCID_PYTHON_TESTS)
   add_subdirectory(python)
 endif()

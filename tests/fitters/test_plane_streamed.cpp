@@ -38,6 +38,7 @@ constexpr double kStreamedAgreement = 1e-12;
 struct ReferencePlane {
   Eigen::Vector4d abcd;  // normalized coordinates
   int iterations = 0;
+  bool converged = false;  // false: stopped at max_iterations
 };
 
 Eigen::VectorXd distances(const Eigen::Matrix3Xd& q, const Eigen::Vector4d& p) {
@@ -99,7 +100,10 @@ ReferencePlane reference_lm(const Eigen::Matrix3Xd& q, const PlaneLmOptions& opt
     const Eigen::VectorXd h =
         options.column_scaling ? column_scales(J) : Eigen::VectorXd::Ones(4).eval();
     const Eigen::MatrixXd Js = J * h.asDiagonal();
-    if ((Js.transpose() * d).norm() <= Js.norm() * (1e-13 * d.norm() + floor)) break;
+    if ((Js.transpose() * d).norm() <= Js.norm() * (1e-13 * d.norm() + floor)) {
+      converged = true;
+      break;
+    }
     const Eigen::Vector4d jtd = J.transpose() * d;
     const double g = p.head<3>().norm();
     Eigen::Vector4d v;
@@ -135,8 +139,12 @@ ReferencePlane reference_lm(const Eigen::Matrix3Xd& q, const PlaneLmOptions& opt
         lambda *= 10.0;
       }
     }
-    if (!accepted) break;
+    if (!accepted) {  // λ exhausted: no descent above rounding
+      converged = true;
+      break;
+    }
   }
+  out.converged = converged;
   return out;
 }
 
@@ -174,13 +182,17 @@ ReferencePlane reference_tsvd_gn(const Eigen::Matrix3Xd& q, const PlaneTsvdGnOpt
     }
     converged = !descended || t * step.norm() <= 1e-12 * p.norm() || cost <= 1e-28;
   }
+  out.converged = converged;
   return out;
 }
 
 // The reference's normalized plane mapped back as the fitters do: n·x = n·m − s·D/g.
 void expect_same_plane(const PlaneFit& fit, const ReferencePlane& ref, int reference_iterations,
                        const Normalization3& norm) {
-  ASSERT_EQ(fit.summary.status, FitStatus::ok) << fit.summary.message;
+  // A slowly converging run may end at its cap (tsvd-gn's rate is λ₁/λ₂ of the scatter, near 1
+  // on some arcs): the streamed run must then stop there too, at the same iterate.
+  ASSERT_EQ(fit.summary.status, ref.converged ? FitStatus::ok : FitStatus::max_iterations)
+      << fit.summary.message;
   const double g = ref.abcd.head<3>().norm();
   const Eigen::Vector3d n = ref.abcd.head<3>() / g;
   const Plane3 expected = canonical_plane(n, n.dot(norm.centroid) - norm.scale * ref.abcd[3] / g);
