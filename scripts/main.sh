@@ -6,7 +6,8 @@
 #   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh release
+# Only the two programs it runs: the tests are the test command's to build.
+bash scripts/build.sh release arcid arcid-bench
 mkdir -p out
 bash scripts/measure_scaling.sh out >/dev/null
 bench=(--benchmark_out=out/bench.json --summary=out/bench.md --report_dir=out/benchmarks)
