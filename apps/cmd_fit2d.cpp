@@ -19,6 +19,7 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
     std::string method;
     std::string input;  // empty: standard input unless it is a terminal
     PointInputArgs points;
+    std::vector<std::string> options;
     bool json = false;
   };
   static Args args;
@@ -28,16 +29,19 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
                   "CSV file, or - for standard input (the default when it is not a terminal)")
       ->check(non_empty());
   add_point_input_options(cmd, args.points);
+  add_named_options(cmd, "--option", args.options, "method");
   cmd->add_flag("--json", args.json, "Machine-readable output");
   cmd->callback([cmd, &exit_code] {
     const Circle2Method* method = &circle2_method_arg(args.method);
+    const ConfiguredFit<Circle2FitFn> configured =
+        fit_with_option_args(*method, args.options, "--option");
     if (!resolve_input(args.input)) {
       std::cerr << "arcid fit2d: no --input and standard input is a terminal\n" << cmd->help();
       exit_code = 2;
       return;
     }
     const Eigen::Matrix2Xd points = read_points2(args.input, csv_options(args.points));
-    const Circle2Fit fit = method->fit(points);
+    const Circle2Fit fit = configured.fit(points);
     const double rms_residual =
         fit.summary.output_written ? rms(circle_residuals(points, fit.circle)) : kNaN;
     if (args.json) {
@@ -48,7 +52,8 @@ void add_fit2d_command(CLI::App& app, int& exit_code) {
                                           {"radius", fit.circle.radius},
                                           {"iterations", fit.summary.iterations},
                                           {"rms_residual", rms_residual},
-                                          {"length_unit", length_unit_name(args.points)}};
+                                          {"length_unit", length_unit_name(args.points)},
+                                          {"options", options_json(configured.fields)}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);

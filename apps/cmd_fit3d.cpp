@@ -23,6 +23,8 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
     std::string circle = "geometric3d";
     std::string input;  // empty: standard input unless it is a terminal
     PointInputArgs points;
+    std::vector<std::string> plane_options;
+    std::vector<std::string> circle_options;
     bool json = false;
   };
   static Args args;
@@ -34,17 +36,24 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
                   "CSV file, or - for standard input (the default when it is not a terminal)")
       ->check(non_empty());
   add_point_input_options(cmd, args.points);
+  add_named_options(cmd, "--plane-option", args.plane_options, "plane method");
+  add_named_options(cmd, "--circle-option", args.circle_options,
+                    "3D circle method (projected:<m>: m's)");
   cmd->add_flag("--json", args.json, "Machine-readable output");
   cmd->callback([cmd, &exit_code] {
     const PlaneMethod* plane = &plane_method_arg(args.plane);
     const Circle3Method* circle = &circle3_method_arg(args.circle);
+    const ConfiguredFit<PlaneFitFn> plane_fit =
+        fit_with_option_args(*plane, args.plane_options, "--plane-option");
+    const ConfiguredFit<Circle3FitFn> circle_fit =
+        fit_with_option_args(*circle, args.circle_options, "--circle-option");
     if (!resolve_input(args.input)) {
       std::cerr << "arcid fit3d: no --input and standard input is a terminal\n" << cmd->help();
       exit_code = 2;
       return;
     }
     const Eigen::Matrix3Xd points = read_points3(args.input, csv_options(args.points));
-    const Circle3Fit fit = circle->fit(points, plane->fit);
+    const Circle3Fit fit = circle_fit.fit(points, plane_fit.fit);
     const bool written = fit.summary.output_written;
     const double rms_residual = written ? rms(circle3_distances(points, fit.circle)) : kNaN;
     const Axis3 axis = written ? axis_from_circle(fit.circle, points) : Axis3{};
@@ -79,7 +88,9 @@ void add_fit3d_command(CLI::App& app, int& exit_code) {
           {"plane_observability",
            interchange::observability_to_json(plane_obs, interchange::kPlaneJacobianName)},
           {"center_observability",
-           interchange::observability_to_json(center_obs, interchange::kCenterJacobianName)}};
+           interchange::observability_to_json(center_obs, interchange::kCenterJacobianName)},
+          {"plane_options", options_json(plane_fit.fields)},
+          {"circle_options", options_json(circle_fit.fields)}};
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);

@@ -7,6 +7,7 @@
 #include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "commands.hpp"
+#include "method_args.hpp"
 
 namespace arcid::cli {
 namespace {
@@ -41,21 +42,24 @@ void add_list_command(CLI::App& app, int& exit_code) {
         out["circle2"].push_back({{"name", m.name},
                                   {"family", to_string(m.family)},
                                   {"min_points", m.min_points},
-                                  {"reference", m.reference}});
+                                  {"reference", m.reference},
+                                  {"options", option_fields_json(fit_with_options(m, {}).fields)}});
       }
       out["plane"] = nlohmann::ordered_json::array();
       for (const auto& m : plane_methods()) {
         out["plane"].push_back({{"name", m.name},
                                 {"family", to_string(m.family)},
                                 {"min_points", m.min_points},
-                                {"reference", m.reference}});
+                                {"reference", m.reference},
+                                {"options", option_fields_json(fit_with_options(m, {}).fields)}});
       }
       out["circle3"] = nlohmann::ordered_json::array();
       for (const auto& m : circle3_methods()) {
         out["circle3"].push_back({{"name", m.name},
                                   {"family", to_string(m.family)},
                                   {"min_points", m.min_points},
-                                  {"reference", m.reference}});
+                                  {"reference", m.reference},
+                                  {"options", option_fields_json(fit_with_options(m, {}).fields)}});
       }
       out["axis"] = nlohmann::ordered_json::array();
       for (const auto& m : axis_methods()) {

@@ -1,10 +1,15 @@
 // Registry lookups for method names given on the command line: the entry, or
-// std::invalid_argument (exit 2 from main) naming the unknown method.
+// std::invalid_argument (exit 2 from main) naming the unknown method. And a method's options
+// by name, --option NAME=VALUE (docs/conventions.md §5.3).
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "arcid/core/named_options.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace arcid::cli {
@@ -31,6 +36,57 @@ inline const Circle3Method& circle3_method_arg(const std::string& name) {
     throw std::invalid_argument("unknown 3D circle method '" + name + "' " + kSeeList);
   }
   return *m;
+}
+
+// A repeatable `flag NAME=VALUE` for the options of the method `whose`.
+inline void add_named_options(CLI::App* cmd, const std::string& flag,
+                              std::vector<std::string>& texts, const std::string& whose) {
+  cmd->add_option(flag, texts,
+                  "An option of the " + whose +
+                      " by name, NAME=VALUE; repeatable (`arcid list --json` lists them)")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+}
+
+// The method's fit with the options `texts` (NAME=VALUE each) set on top of its own; a text
+// that is not NAME=VALUE, or an option the method cannot take, is std::invalid_argument.
+template <typename Method>
+auto fit_with_option_args(const Method& method, const std::vector<std::string>& texts,
+                          const std::string& flag) {
+  std::vector<NamedOption> given;
+  for (const std::string& text : texts) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument(flag + " '" + text + "' is not NAME=VALUE");
+    }
+    given.push_back({text.substr(0, eq), parse_option_value(text.substr(eq + 1))});
+  }
+  auto configured = fit_with_options(method, given);
+  if (configured.error) {
+    throw std::invalid_argument(configured.error->message + " (see `arcid list --json`)");
+  }
+  return configured;
+}
+
+// {name: value} of the options a fit ran with, for --json output.
+inline nlohmann::ordered_json options_json(const std::vector<OptionField>& fields) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const OptionField& f : fields) {
+    std::visit([&](const auto& v) { out[f.name] = v; }, f.value);
+  }
+  return out;
+}
+
+// [{name, type, default, choices}] of the options a method takes, for `arcid list --json`.
+inline nlohmann::ordered_json option_fields_json(const std::vector<OptionField>& fields) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const OptionField& f : fields) {
+    nlohmann::ordered_json field = {{"name", f.name}, {"type", f.type}};
+    std::visit([&](const auto& v) { field["default"] = v; }, f.value);
+    if (!f.choices.empty()) field["choices"] = f.choices;
+    out.push_back(field);
+  }
+  return out;
 }
 
 }  // namespace arcid::cli

@@ -8,7 +8,7 @@ target_link_libraries(arcid_test_support PUBLIC arcid::core Boost::random GTest:
 arcid_set_warnings(arcid_test_support)
 
 arcid_add_test(test_core
-  SOURCES core/test_status.cpp core/test_csv.cpp core/test_file_io.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
+  SOURCES core/test_status.cpp core/test_named_options.cpp core/test_csv.cpp core/test_file_io.cpp core/test_marker_io.cpp core/test_normalize.cpp core/test_residuals.cpp core/test_lines.cpp
   LIBS arcid::core)
 arcid_add_test(test_fitters_circle2
   SOURCES fitters/test_circle2_registry.cpp fitters/test_circle2_identities.cpp fitters/test_circle2_statistics.cpp fitters/test_circle2_options.cpp fitters/test_circle2_w_example.cpp fitters/test_fit_termination.cpp fitters/test_circle2_svd_reference.cpp
@@ -31,7 +31,7 @@ arcid_add_test(test_fitters_fit3d
     fitters/test_plane_streamed.cpp    fitters/test_observability.cpp
   LIBS arcid::fitters)
 arcid_add_test(test_fitters_options
-  SOURCES fitters/test_options_validation.cpp
+  SOURCES fitters/test_options_validation.cpp fitters/test_options_by_name.cpp
   LIBS arcid::fitters)
 arcid_add_test(test_fitters_axis
   SOURCES fitters/test_axis.cpp

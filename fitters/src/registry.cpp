@@ -25,102 +25,169 @@
 namespace arcid {
 namespace {
 
-// Adapts fit_circle_<name>(points, options = {}) to the registry's Circle2FitFn.
-template <auto Fit>
-Circle2Fit with_defaults(Points2 points) {
-  return Fit(points, {});
-}
-
-// The named variants: a method with other options than its defaults.
-Circle2Fit landau_accelerated(Points2 points) {
-  return fit_circle_landau(points, {.accelerated = true});
-}
-Circle2Fit lm_kasa_start(Points2 points) {
-  return fit_circle_lm(points, {.start = Circle2Start::kasa});
-}
-Circle2Fit trust_region_dogleg(Points2 points) {
-  return fit_circle_trust_region(points, {.strategy = Circle2TrustRegionOptions::Strategy::dogleg});
-}
-
-constexpr Invariance kFullyInvariant{};
 // Karimäki and Riemann are not invariant as published (the estimate depends on the reference
 // point, resp. on the sphere's scale and origin), but here both run on data centred at the
 // centroid and scaled to unit rms spread, with Karimäki's origin a data point chosen by index:
 // that pins the frame to the data, so both are fully equivariant (the registry suite checks it).
+constexpr Invariance kFullyInvariant{};
 constexpr bool kGeometricMinimum = true;
+constexpr bool kNotGeometricMinimum = false;
 
-// The built-in 2D circle fitters. Add a method here (one line) and it is listed by the CLI,
-// tested by tests/fitters, benchmarked and available to every experiment.
-const std::array kCircle2Methods{
-    Circle2Method{"hyper", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Al-Sharadqah & Chernov 2009, EJS 3:886, sec. 7 (HyperSVD)",
-                  &with_defaults<fit_circle_hyper>, kFullyInvariant},
-    Circle2Method{"kasa", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Kasa 1976, IEEE TIM 25:8, eq. 4", &with_defaults<fit_circle_kasa>,
-                  kFullyInvariant},
-    Circle2Method{"karimaki", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Karimaki 1991, NIM A305:187 (closed form, error matrix, correction)",
-                  &with_defaults<fit_circle_karimaki>, kFullyInvariant},
-    Circle2Method{"landau", MethodFamily::iterative, kCircle2MinPoints,
-                  "Landau 1987, CVGIP 38:317 (fixed-point iteration)",
-                  &with_defaults<fit_circle_landau>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"pratt", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Pratt 1987, SIGGRAPH 21(4):145 (B^2+C^2-4AD=1, PrattSVD)",
-                  &with_defaults<fit_circle_pratt>, kFullyInvariant},
-    Circle2Method{"riemann", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Lillekjendlie 1997, CVIU 67:311 (Riemann sphere plane fit)",
-                  &with_defaults<fit_circle_riemann>, kFullyInvariant},
-    Circle2Method{"lm", MethodFamily::geometric, kCircle2MinPoints,
-                  "Chernov & Lesort 2005, JMIV 23:239 (Levenberg-Marquardt, full a,b,R)",
-                  &with_defaults<fit_circle_lm>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"trust-region", MethodFamily::geometric, kCircle2MinPoints,
-                  "More 1978, LNM 630:105 (trust region via Ceres, residual r_i - R)",
-                  &with_defaults<fit_circle_trust_region>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"chernov-lesort", MethodFamily::geometric, kCircle2MinPoints,
-                  "Chernov & Lesort 2005, JMIV 23:239, sec. 3 (LM in A, D, theta; exact distance)",
-                  &with_defaults<fit_circle_chernov_lesort>, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"thomas", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Thomas & Chan 1989, CVGIP 45:362 (power sums, centred)",
-                  &with_defaults<fit_circle_thomas>, kFullyInvariant},
-    Circle2Method{"taubin", MethodFamily::algebraic, kCircle2MinPoints,
-                  "Taubin 1991, IEEE PAMI 13:1115 (TaubinSVD)", &with_defaults<fit_circle_taubin>,
-                  kFullyInvariant},
-    // Named variants (options other than the defaults), tested and compared like the others.
-    Circle2Method{"landau:accelerated", MethodFamily::iterative, kCircle2MinPoints,
-                  "Landau 1987 with SQUAREM (Varadhan & Roland 2008, Scand. J. Stat. 35:335, S3)",
-                  &landau_accelerated, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"lm:kasa-start", MethodFamily::geometric, kCircle2MinPoints,
-                  "Chernov & Lesort 2005, JMIV 23:239, started from Kasa instead of Hyper",
-                  &lm_kasa_start, kFullyInvariant, kGeometricMinimum},
-    Circle2Method{"trust-region:dogleg", MethodFamily::geometric, kCircle2MinPoints,
-                  "Powell 1970 dogleg trust region (Ceres DOGLEG), residual r_i - R",
-                  &trust_region_dogleg, kFullyInvariant, kGeometricMinimum},
+// The options struct of a fitter `Result fit(points, const Options&)`.
+template <typename Fn>
+struct FitOptions;
+template <typename Result, typename Points, typename Options>
+struct FitOptions<Result (*)(Points, const Options&)> {
+  using type = Options;
 };
+template <auto Fit>
+using OptionsOf = typename FitOptions<decltype(Fit)>::type;
+
+// A registry entry runs Fit with `options` (the defaults, or a named variant's), and its
+// with_options starts from the same options, so the two cannot disagree.
+template <auto Fit>
+Circle2Method circle2_entry(std::string_view name, MethodFamily family, std::string_view reference,
+                            bool geometric_minimum, const OptionsOf<Fit>& options = {}) {
+  const auto bind = [](const OptionsOf<Fit>& o) -> Circle2FitFn {
+    return [o](Points2 points) { return Fit(points, o); };
+  };
+  return {.name = name,
+          .family = family,
+          .min_points = kCircle2MinPoints,
+          .reference = reference,
+          .fit = bind(options),
+          .invariance = kFullyInvariant,
+          .geometric_minimum = geometric_minimum,
+          .with_options = options_by_name<Circle2FitFn>(options, bind)};
+}
 
 template <auto Fit>
-PlaneFit plane_with_defaults(Points3 points) {
-  return Fit(points, {});
+PlaneMethod plane_entry(std::string_view name, MethodFamily family, std::string_view reference) {
+  const auto bind = [](const OptionsOf<Fit>& o) -> PlaneFitFn {
+    return [o](Points3 points) { return Fit(points, o); };
+  };
+  const OptionsOf<Fit> defaults{};
+  return {.name = name,
+          .family = family,
+          .min_points = kPlaneMinPoints,
+          .reference = reference,
+          .fit = bind(defaults),
+          .invariance = kFullyInvariant,
+          .geometric_minimum = kGeometricMinimum,
+          .with_options = options_by_name<PlaneFitFn>(defaults, bind)};
 }
+
+// A 3D circle fitter whose options carry the plane fit it runs (`plane_fit`), set per call.
+template <auto Fit>
+Circle3Method circle3_entry(std::string name, MethodFamily family, std::string reference,
+                            bool geometric_minimum) {
+  const auto bind = [](const OptionsOf<Fit>& o) -> Circle3FitFn {
+    return [o](Points3 points, const PlaneFitFn& plane_fit) {
+      OptionsOf<Fit> with_plane = o;
+      with_plane.plane_fit = plane_fit;
+      return Fit(points, with_plane);
+    };
+  };
+  const OptionsOf<Fit> defaults{};
+  return {.name = std::move(name),
+          .family = family,
+          .min_points = kCircle3MinPoints,
+          .reference = std::move(reference),
+          .fit = bind(defaults),
+          .invariance = kFullyInvariant,
+          .geometric_minimum = geometric_minimum,
+          .with_options = options_by_name<Circle3FitFn>(defaults, bind)};
+}
+
+// projected:<m>: the 2D fit `fit2` in the plane of `plane_fit`.
+Circle3FitFn projected(Circle2FitFn fit2) {
+  return [fit2 = std::move(fit2)](Points3 points, const PlaneFitFn& plane_fit) {
+    return fit_circle3_projected(points, fit2, {.plane_fit = plane_fit});
+  };
+}
+
+// `method`'s with_options, or for a method without one its fit when no option is given.
+template <typename FitFn, typename Method>
+ConfiguredFit<FitFn> configure(const Method& method, std::span<const NamedOption> given) {
+  if (method.with_options) return method.with_options(given);
+  ConfiguredFit<FitFn> out;
+  if (given.empty()) {
+    out.fit = method.fit;
+  } else {
+    out.error = detail::unknown_option(given.front(), {});
+  }
+  return out;
+}
+
+template <typename FitFn, typename Method>
+ConfiguredFit<FitFn> configure_named(const Method& method, std::span<const NamedOption> given) {
+  ConfiguredFit<FitFn> out = configure<FitFn>(method, given);
+  if (out.error)
+    out.error->message = "method '" + std::string(method.name) + "': " + out.error->message;
+  return out;
+}
+
+const std::array kCircle2Methods{
+    circle2_entry<fit_circle_hyper>("hyper", MethodFamily::algebraic,
+                                    "Al-Sharadqah & Chernov 2009, EJS 3:886, sec. 7 (HyperSVD)",
+                                    kNotGeometricMinimum),
+    circle2_entry<fit_circle_kasa>("kasa", MethodFamily::algebraic,
+                                   "Kasa 1976, IEEE TIM 25:8, eq. 4", kNotGeometricMinimum),
+    circle2_entry<fit_circle_karimaki>(
+        "karimaki", MethodFamily::algebraic,
+        "Karimaki 1991, NIM A305:187 (closed form, error matrix, correction)",
+        kNotGeometricMinimum),
+    circle2_entry<fit_circle_landau>("landau", MethodFamily::iterative,
+                                     "Landau 1987, CVGIP 38:317 (fixed-point iteration)",
+                                     kGeometricMinimum),
+    circle2_entry<fit_circle_pratt>("pratt", MethodFamily::algebraic,
+                                    "Pratt 1987, SIGGRAPH 21(4):145 (B^2+C^2-4AD=1, PrattSVD)",
+                                    kNotGeometricMinimum),
+    circle2_entry<fit_circle_riemann>("riemann", MethodFamily::algebraic,
+                                      "Lillekjendlie 1997, CVIU 67:311 (Riemann sphere plane fit)",
+                                      kNotGeometricMinimum),
+    circle2_entry<fit_circle_lm>(
+        "lm", MethodFamily::geometric,
+        "Chernov & Lesort 2005, JMIV 23:239 (Levenberg-Marquardt, full a,b,R)", kGeometricMinimum),
+    circle2_entry<fit_circle_trust_region>(
+        "trust-region", MethodFamily::geometric,
+        "More 1978, LNM 630:105 (trust region via Ceres, residual r_i - R)", kGeometricMinimum),
+    circle2_entry<fit_circle_chernov_lesort>(
+        "chernov-lesort", MethodFamily::geometric,
+        "Chernov & Lesort 2005, JMIV 23:239, sec. 3 (LM in A, D, theta; exact distance)",
+        kGeometricMinimum),
+    circle2_entry<fit_circle_thomas>("thomas", MethodFamily::algebraic,
+                                     "Thomas & Chan 1989, CVGIP 45:362 (power sums, centred)",
+                                     kNotGeometricMinimum),
+    circle2_entry<fit_circle_taubin>("taubin", MethodFamily::algebraic,
+                                     "Taubin 1991, IEEE PAMI 13:1115 (TaubinSVD)",
+                                     kNotGeometricMinimum),
+    // Named variants (options other than the defaults), tested and compared like the others.
+    circle2_entry<fit_circle_landau>(
+        "landau:accelerated", MethodFamily::iterative,
+        "Landau 1987 with SQUAREM (Varadhan & Roland 2008, Scand. J. Stat. 35:335, S3)",
+        kGeometricMinimum, {.accelerated = true}),
+    circle2_entry<fit_circle_lm>("lm:kasa-start", MethodFamily::geometric,
+                                 "Chernov & Lesort 2005, JMIV 23:239, started from Kasa instead "
+                                 "of Hyper",
+                                 kGeometricMinimum, {.start = Circle2Start::kasa}),
+    circle2_entry<fit_circle_trust_region>(
+        "trust-region:dogleg", MethodFamily::geometric,
+        "Powell 1970 dogleg trust region (Ceres DOGLEG), residual r_i - R", kGeometricMinimum,
+        {.strategy = Circle2TrustRegionOptions::Strategy::dogleg}),
+};
 
 // The built-in plane fitters (one line each, like kCircle2Methods).
 const std::array kPlaneMethods{
-    PlaneMethod{"svd", MethodFamily::algebraic, kPlaneMinPoints,
-                "Shakarji 1998, J. Res. NIST 103:633, sec. 3.1; dissertation sec. 4.3 Step 1",
-                &plane_with_defaults<fit_plane_svd>, kFullyInvariant, kGeometricMinimum},
-    PlaneMethod{"lm", MethodFamily::geometric, kPlaneMinPoints,
-                "Marquardt 1963; dissertation sec. 4.2 eqs. 7, 8, 10",
-                &plane_with_defaults<fit_plane_lm>, kFullyInvariant, kGeometricMinimum},
-    PlaneMethod{"tsvd-gn", MethodFamily::geometric, kPlaneMinPoints,
-                "dissertation sec. 4.2 eq. 9 (truncated SVD); Hollerbach & Wampler 1996",
-                &plane_with_defaults<fit_plane_tsvd_gn>, kFullyInvariant, kGeometricMinimum},
+    plane_entry<fit_plane_svd>(
+        "svd", MethodFamily::algebraic,
+        "Shakarji 1998, J. Res. NIST 103:633, sec. 3.1; dissertation sec. 4.3 Step 1"),
+    plane_entry<fit_plane_lm>("lm", MethodFamily::geometric,
+                              "Marquardt 1963; dissertation sec. 4.2 eqs. 7, 8, 10"),
+    plane_entry<fit_plane_tsvd_gn>(
+        "tsvd-gn", MethodFamily::geometric,
+        "dissertation sec. 4.2 eq. 9 (truncated SVD); Hollerbach & Wampler 1996"),
 };
-
-Circle3Fit constrained_circle3(Points3 points, const PlaneFitFn& plane_fit) {
-  return fit_circle3_constrained(points, {.plane_fit = plane_fit});
-}
-Circle3Fit geometric3d_circle3(Points3 points, const PlaneFitFn& plane_fit) {
-  return fit_circle3_geometric3d(points, {.plane_fit = plane_fit});
-}
 
 // The first method of `methods` with that name, or nullptr.
 template <typename Method>
@@ -159,22 +226,25 @@ const PlaneMethod* find_plane_method(std::string_view name, std::span<const Plan
 
 std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> circle2) {
   std::vector<Circle3Method> methods;
-  methods.push_back({"constrained", MethodFamily::iterative, kCircle3MinPoints,
-                     "dissertation sec. 4.2 Step 2, eq. 11 (sphere residuals, KKT)",
-                     &constrained_circle3});
+  methods.push_back(circle3_entry<fit_circle3_constrained>(
+      "constrained", MethodFamily::iterative,
+      "dissertation sec. 4.2 Step 2, eq. 11 (sphere residuals, KKT)", kNotGeometricMinimum));
   for (const auto& m : circle2) {
     const Circle2Method* fit2 = &m;
-    methods.push_back({"projected:" + std::string(m.name), m.family,
-                       std::max(kCircle3MinPoints, m.min_points),
-                       "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
-                       [fit2](Points3 points, const PlaneFitFn& plane_fit) {
-                         return fit_circle3_projected(points, fit2->fit, {.plane_fit = plane_fit});
-                       },
-                       m.invariance, m.geometric_minimum, fit2});
+    methods.push_back(
+        {"projected:" + std::string(m.name), m.family, std::max(kCircle3MinPoints, m.min_points),
+         "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
+         projected([fit2](Points2 p) { return fit2->fit(p); }), m.invariance, m.geometric_minimum,
+         fit2, [fit2](std::span<const NamedOption> given) {
+           ConfiguredFit<Circle2FitFn> in = configure<Circle2FitFn>(*fit2, given);
+           return ConfiguredFit<Circle3FitFn>{in.error ? nullptr : projected(std::move(in.fit)),
+                                              std::move(in.fields), std::move(in.error)};
+         }});
   }
-  methods.push_back({"geometric3d", MethodFamily::geometric, kCircle3MinPoints,
-                     "orthogonal-distance ML circle in space (Ceres), from projected:hyper",
-                     &geometric3d_circle3, kFullyInvariant, kGeometricMinimum});
+  methods.push_back(circle3_entry<fit_circle3_geometric3d>(
+      "geometric3d", MethodFamily::geometric,
+      "orthogonal-distance ML circle in space (damped Newton), from projected:hyper",
+      kGeometricMinimum));
   return methods;
 }
 
@@ -186,6 +256,19 @@ std::span<const Circle3Method> circle3_methods() {
 const Circle3Method* find_circle3_method(std::string_view name,
                                          std::span<const Circle3Method> methods) {
   return find_by_name(name, methods);
+}
+
+ConfiguredFit<Circle2FitFn> fit_with_options(const Circle2Method& method,
+                                             std::span<const NamedOption> given) {
+  return configure_named<Circle2FitFn>(method, given);
+}
+ConfiguredFit<PlaneFitFn> fit_with_options(const PlaneMethod& method,
+                                           std::span<const NamedOption> given) {
+  return configure_named<PlaneFitFn>(method, given);
+}
+ConfiguredFit<Circle3FitFn> fit_with_options(const Circle3Method& method,
+                                             std::span<const NamedOption> given) {
+  return configure_named<Circle3FitFn>(method, given);
 }
 
 std::vector<Circle3Method> MethodSet::circle3() const {

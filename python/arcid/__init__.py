@@ -79,11 +79,14 @@ def fit_plane(points, method="svd", **options):
     return _wrap(_arcid.fit_plane(points, method, options))
 
 
-def fit_circle3(points, circle="geometric3d", plane="svd"):
+def fit_circle3(points, circle="geometric3d", plane="svd", *, circle_options=None,
+                plane_options=None):
     """Fits a circle in space to (n, 3) points: a plane method, then a 3D circle method
-    (``constrained``, ``projected:<2D method>``, ``geometric3d``), both with default options,
-    as ``arcid fit3d --plane P --circle C``."""
-    return _wrap(_arcid.fit_circle3(points, circle, plane))
+    (``constrained``, ``projected:<2D method>``, ``geometric3d``), as ``arcid fit3d --plane P
+    --circle C``. ``circle_options`` and ``plane_options`` are dicts of options by name, as
+    ``fit_circle``'s keywords (``projected:<m>`` takes m's)."""
+    return _wrap(_arcid.fit_circle3(points, circle, plane, circle_options or {},
+                                    plane_options or {}))
 
 
 def identify(dp, ie, plane="svd", circle="geometric3d", neutral_index=-1):
@@ -99,7 +102,9 @@ def identify(dp, ie, plane="svd", circle="geometric3d", neutral_index=-1):
 
 def methods():
     """Every registered method: name, kind (circle2, plane, circle3, axis), family, min_points
-    (distal markers for an axis method), reference."""
+    (distal markers for an axis method), reference, and ``options``: {name: the value the
+    method runs with} for every option it takes by name, with ``choices``: {name: the allowed
+    names} for those that take one of a set of names."""
     return _wrap(_arcid.methods() + _arcid.axis_methods())
 
 

@@ -12,8 +12,8 @@ namespace arcid::py_binding {
 namespace py = pybind11;
 
 void bind_fits(py::module_& m);     // fits, batch fits, identification, methods, KCR
-void bind_studies(py::module_& m);
-void bind_axis(py::module_& m);     // the joint-axis methods on marker arrays  // generators and experiment runs
+void bind_studies(py::module_& m);  // generators and experiment runs
+void bind_axis(py::module_& m);     // the joint-axis methods on marker arrays
 
 // Registry look-ups that raise ValueError naming the valid choices.
 const Circle2Method& circle2_method(std::string_view name);

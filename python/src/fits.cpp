@@ -80,11 +80,12 @@ py::dict fit_plane(py::handle points, const std::string& method, const py::dict&
                             &plane_dict);
 }
 
-py::dict fit_circle3(py::handle points, const std::string& circle, const std::string& plane) {
-  const Circle3Method& c = circle3_method(circle);
-  const PlaneMethod& p = plane_method(plane);
+py::dict fit_circle3(py::handle points, const std::string& circle, const std::string& plane,
+                     const py::dict& circle_options, const py::dict& plane_options) {
+  const Circle3FitFn c = circle3_fit_with_options(circle3_method(circle), circle_options);
+  const PlaneFitFn p = plane_fit_with_options(plane_method(plane), plane_options);
   return fit_without_gil<3>(
-      points, [&](Points3 q) { return c.fit(q, p.fit); }, &circle3_dict);
+      points, [&](Points3 q) { return c(q, p); }, &circle3_dict);
 }
 
 py::dict identify(py::handle dp, py::handle ie, const std::string& plane, const std::string& circle,
@@ -116,6 +117,7 @@ py::dict method_dict(const Method& m, const char* kind) {
   d["family"] = std::string(to_string(m.family));
   d["min_points"] = m.min_points;
   d["reference"] = std::string(m.reference);
+  add_option_fields(d, fit_with_options(m, {}).fields);
   return d;
 }
 
@@ -175,7 +177,8 @@ void bind_fits(py::module_& m) {
   m.def("fit_circles", &fit_circles, py::arg("batch"), py::arg("method"), py::arg("options"),
         py::arg("threads"));
   m.def("fit_plane", &fit_plane, py::arg("points"), py::arg("method"), py::arg("options"));
-  m.def("fit_circle3", &fit_circle3, py::arg("points"), py::arg("circle"), py::arg("plane"));
+  m.def("fit_circle3", &fit_circle3, py::arg("points"), py::arg("circle"), py::arg("plane"),
+        py::arg("circle_options"), py::arg("plane_options"));
   m.def("identify", &identify, py::arg("dp"), py::arg("ie"), py::arg("plane"), py::arg("circle"),
         py::arg("neutral_index"));
   m.def("methods", &methods);

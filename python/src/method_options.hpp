@@ -1,6 +1,7 @@
-// Method options from Python keyword arguments: each name is a field of the method's options
-// struct (e.g. lm: start, max_iterations, gradient_tolerance, initial_lambda). An unknown name
-// raises TypeError, a value of the wrong type TypeError, an unknown enum name ValueError.
+// Method options from Python keyword arguments, set by the registry's options by name
+// (core/named_options.hpp): each name is a field of the method's options struct (e.g. lm: start,
+// max_iterations, gradient_tolerance, initial_lambda). An unknown name or a value of the wrong
+// type raises TypeError, an unknown choice ValueError.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -11,10 +12,13 @@ namespace arcid::py_binding {
 
 namespace py = pybind11;
 
-// The method with these options (its registry entry's fit when `options` is empty).
+// The method with these options (a variant starts from its own).
 Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dict& options);
-
-// A plane fit with these options.
 PlaneFitFn plane_fit_with_options(const PlaneMethod& method, const py::dict& options);
+Circle3FitFn circle3_fit_with_options(const Circle3Method& method, const py::dict& options);
+
+// d["options"] = {name: value the method runs with}, d["choices"] = {name: allowed names} for
+// the choice options (methods()).
+void add_option_fields(py::dict& d, std::span<const OptionField> fields);
 
 }  // namespace arcid::py_binding

@@ -68,3 +68,41 @@ arcid_json_test(identify_neutral_index
        --json EXIT 0
   CHECKS status==ok angle_deg=90:1e-9 distance=12:1e-9 neutral_marker.0=19.072161531727:1e-9
          neutral_marker.1=60.1308823645566:1e-9 neutral_marker.2=-30.0981617734174:1e-9)
+# Options by name (docs/conventions.md §5.3): --option reaches the fit (lm takes 5 iterations on
+# this noisy arc, so a cap of 1 stops it) and is echoed with the options the fit ran with; a
+# variant starts from its own; projected:<m> takes m's; a mistake is a usage error (exit 2).
+arcid_json_test(fit2d_option_caps
+  ARGS fit2d --method lm --input ${FIXTURES}/noisy_arc.csv --option max_iterations=1
+       --option initial_lambda=1 --json EXIT 1
+  CHECKS status==max_iterations iterations=1 options.max_iterations=1 options.initial_lambda=1
+         options.start==hyper)
+arcid_json_test(fit2d_option_variant
+  ARGS fit2d --method lm:kasa-start --input ${FIXTURES}/noisy_arc.csv --json EXIT 0
+  CHECKS status==ok options.start==kasa options.max_iterations=100)
+arcid_json_test(fit3d_options
+  ARGS fit3d --plane tsvd-gn --plane-option relative_threshold=1e-6 --circle projected:lm
+       --circle-option max_iterations=1 --input ${FIXTURES}/noisy_arc3.csv --json EXIT 1
+  CHECKS status==max_iterations iterations=1 circle_options.max_iterations=1
+         plane_options.relative_threshold=1e-6 plane_options.column_scaling==true)
+arcid_cli_test(fit2d_option_unknown
+  ARGS fit2d --method lm --input ${FIXTURES}/noisy_arc.csv --option max_iter=1
+  EXIT 2 STDERR "method 'lm': no option 'max_iter' \\(its options: start, max_iterations")
+arcid_cli_test(fit2d_option_type
+  ARGS fit2d --method lm --input ${FIXTURES}/noisy_arc.csv --option max_iterations=1.5
+  EXIT 2 STDERR "option 'max_iterations' must be an integer in the range of int, got the number 1.5")
+arcid_cli_test(fit2d_option_not_name_value
+  ARGS fit2d --method hyper --input ${FIXTURES}/noisy_arc.csv --option correction
+  EXIT 2 STDERR "--option 'correction' is not NAME=VALUE")
+arcid_cli_test(fit3d_option_choice
+  ARGS fit3d --circle projected:lm --circle-option start=nowhere
+       --input ${FIXTURES}/noisy_arc3.csv
+  EXIT 2 STDERR "method 'projected:lm': option 'start' must be one of hyper, taubin, kasa, pratt")
+arcid_json_test(fit2d_option_out_of_range
+  ARGS fit2d --method lm --input ${FIXTURES}/noisy_arc.csv --option max_iterations=0 --json
+       EXIT 1
+  CHECKS status==invalid_options)
+arcid_json_test(list_options
+  ARGS list --json EXIT 0
+  CHECKS circle2.6.name==lm circle2.6.options.0.name==start circle2.6.options.0.default==hyper
+         circle2.6.options.0.choices.2==kasa circle2.6.options.1.name==max_iterations
+         circle2.6.options.1.type==int circle2.6.options.1.default=100 plane.1.options.1.type==bool)

@@ -48,6 +48,25 @@ def test_circle3_of_exact_points(method):
     assert fit.rms_residual < 1e-9
 
 
+def test_circle3_and_plane_options_by_name():
+    c, n, r, p = arc3()
+    noisy = p + 0.01 * np.random.default_rng(5).standard_normal(p.shape)
+    capped = arcid.fit_circle3(noisy, "geometric3d", circle_options={"max_iterations": 1})
+    assert capped.status == "max_iterations" and capped.iterations == 1
+    # projected:<m> takes m's options; the plane fit its own.
+    fit = arcid.fit_circle3(noisy, "projected:lm", "tsvd-gn",
+                            circle_options={"start": "kasa"},
+                            plane_options={"relative_threshold": 1e-6})
+    assert fit.ok, fit.message
+    plain = arcid.fit_circle3(noisy, "projected:lm", "tsvd-gn")
+    assert np.allclose(fit.center, plain.center, rtol=0, atol=1e-9)
+    assert arcid.fit_plane(noisy, "lm", max_iterations=1).status == "max_iterations"
+    with pytest.raises(TypeError, match="method 'svd': no option 'column_scaling'"):
+        arcid.fit_circle3(noisy, plane_options={"column_scaling": False})
+    with pytest.raises(ValueError, match="method 'projected:lm': option 'start' must be one of"):
+        arcid.fit_circle3(noisy, "projected:lm", circle_options={"start": "nowhere"})
+
+
 def cli(args):
     out = subprocess.run([os.environ["ARCID_CLI"], *args, "--json"], check=True,
                          capture_output=True, text=True)

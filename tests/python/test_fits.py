@@ -87,6 +87,35 @@ def test_unknown_or_mistyped_options_raise():
         arcid.fit_circle(GGS_POINTS, "no-such-method")
 
 
+def test_methods_list_their_options_with_the_values_they_run_with():
+    by_name = {m.name: m for m in arcid.methods() if m.kind == "circle2"}
+    lm = by_name["lm"]
+    assert list(lm.options) == ["start", "max_iterations", "gradient_tolerance", "initial_lambda"]
+    assert lm.options["max_iterations"] == 100 and lm.options["start"] == "hyper"
+    assert lm.choices == {"start": ("hyper", "taubin", "kasa", "pratt")}
+    assert by_name["lm:kasa-start"].options["start"] == "kasa"
+    assert by_name["landau:accelerated"].options["accelerated"] is True
+    assert by_name["hyper"].options == {} and by_name["hyper"].choices == {}
+    # Every listed option, given back with its listed value, leaves the fit bit-identical.
+    for m in by_name.values():
+        plain = arcid.fit_circle(GGS_POINTS, m.name)
+        same = arcid.fit_circle(GGS_POINTS, m.name, **m.options)
+        assert same.center.tolist() == plain.center.tolist(), m.name
+        assert same.radius == plain.radius and same.iterations == plain.iterations, m.name
+
+
+def test_option_errors_name_the_method():
+    with pytest.raises(TypeError, match=r"method 'lm': no option 'max_iter' \(its options: start"):
+        arcid.fit_circle(GGS_POINTS, "lm", max_iter=3)
+    with pytest.raises(TypeError, match="method 'lm': option 'start' must be a bool, int, float"):
+        arcid.fit_circle(GGS_POINTS, "lm", start=["kasa"])
+    with pytest.raises(TypeError, match="option 'accelerated' must be true or false"):
+        arcid.fit_circle(GGS_POINTS, "landau", accelerated=1)
+    # An int is accepted for a real option, and out-of-range values are the fit's to report.
+    assert arcid.fit_circle(GGS_POINTS, "lm", initial_lambda=1).ok
+    assert arcid.fit_circle(GGS_POINTS, "lm", max_iterations=0).status == "invalid_options"
+
+
 @pytest.mark.parametrize("method", CIRCLE2)
 def test_fitter_statuses_not_exceptions(method):
     nan = GGS_POINTS.copy()

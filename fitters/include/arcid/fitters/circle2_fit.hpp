@@ -11,8 +11,10 @@
 // geometric fits, the algebraic objective 𝐀ᵀM𝐀/𝐀ᵀN𝐀 (mean over points) for algebraic ones.
 #pragma once
 
+#include <array>
 #include <functional>
 
+#include "arcid/core/named_options.hpp"
 #include "arcid/core/status.hpp"
 #include "arcid/core/types.hpp"
 
@@ -35,5 +37,11 @@ inline constexpr int kCircle2MinPoints = 3;
 
 // Which fit an iterative method starts from (all are closed-form, so the start is reproducible).
 enum class Circle2Start { hyper, taubin, kasa, pratt };
+inline constexpr std::array<EnumName<Circle2Start>, 4> kCircle2StartNames{{
+    {"hyper", Circle2Start::hyper},
+    {"taubin", Circle2Start::taubin},
+    {"kasa", Circle2Start::kasa},
+    {"pratt", Circle2Start::pratt},
+}};
 
 }  // namespace arcid

@@ -7,11 +7,13 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "arcid/core/named_options.hpp"
 #include "arcid/fitters/circle2_fit.hpp"
 #include "arcid/fitters/circle3_fit.hpp"
 #include "arcid/fitters/plane_fit.hpp"
@@ -34,6 +36,19 @@ struct Invariance {
   bool scaling = true;
 };
 
+// A method's fit with options given by name (core/named_options.hpp), or why they cannot be set.
+template <typename FitFn>
+struct ConfiguredFit {
+  FitFn fit;                        // empty when `error` is set
+  std::vector<OptionField> fields;  // every option the method takes, with the values it runs with
+  std::optional<NamedOptionsError> error;
+};
+
+// A descriptor's `with_options`: its method with these options set on top of the entry's own
+// (a variant's start from the variant's). Empty for a method that takes no options by name.
+template <typename FitFn>
+using WithOptionsFn = std::function<ConfiguredFit<FitFn>(std::span<const NamedOption> given)>;
+
 // The descriptor of a method, the same for the three kinds (Circle2Method, PlaneMethod,
 // Circle3Method). `fit` is any callable, stateless or not (a function, a closure over options or
 // data, a binding's callable); calling it through the descriptor costs one indirect call, which
@@ -49,6 +64,7 @@ struct Circle2Method {
   Circle2FitFn fit;            // runs the method with its options
   Invariance invariance{};
   bool geometric_minimum = false;  // converges to the geometric (orthogonal LS) minimum
+  WithOptionsFn<Circle2FitFn> with_options = nullptr;
 };
 
 // Every built-in 2D circle fitter and its named variants, in a fixed order.
@@ -68,6 +84,7 @@ struct PlaneMethod {
   PlaneFitFn fit;  // runs the method with its options
   Invariance invariance{};
   bool geometric_minimum = false;  // minimises Σ d_i² (orthogonal distances)
+  WithOptionsFn<PlaneFitFn> with_options = nullptr;
 };
 
 // A 3D circle method runs a plane fit (the given PlaneFitFn), then its circle step.
@@ -84,6 +101,7 @@ struct Circle3Method {
   // plane, which is the same for points on a plane).
   bool geometric_minimum = false;
   const Circle2Method* circle2 = nullptr;  // the 2D fitter of projected:<name>; else nullptr
+  WithOptionsFn<Circle3FitFn> with_options = nullptr;  // projected:<m>: m's options
 };
 
 // Every built-in plane fitter, in a fixed order.
@@ -100,6 +118,31 @@ std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> c
 std::span<const Circle3Method> circle3_methods();
 const Circle3Method* find_circle3_method(
     std::string_view name, std::span<const Circle3Method> methods = circle3_methods());
+
+// The method with options given by name: its own fit when `given` is empty, else its
+// with_options (an error for a method that has none). Errors name the method: "method 'lm': no
+// option 'max_iter' (its options: ...)".
+ConfiguredFit<Circle2FitFn> fit_with_options(const Circle2Method& method,
+                                             std::span<const NamedOption> given);
+ConfiguredFit<PlaneFitFn> fit_with_options(const PlaneMethod& method,
+                                           std::span<const NamedOption> given);
+ConfiguredFit<Circle3FitFn> fit_with_options(const Circle3Method& method,
+                                             std::span<const NamedOption> given);
+
+// A with_options for a method `fit(points[, ...], options)` whose options struct lists its
+// fields (core/named_options.hpp): `bind(options)` returns the fit with those options, `base`
+// are the entry's own. For a project's own descriptors as for the built-in ones.
+template <typename FitFn, typename Options, typename Bind>
+WithOptionsFn<FitFn> options_by_name(Options base, Bind bind) {
+  return [base, bind](std::span<const NamedOption> given) {
+    Options options = base;
+    ConfiguredFit<FitFn> out;
+    out.error = set_named_options(options, given);
+    out.fields = named_option_fields(options);
+    if (!out.error) out.fit = bind(options);
+    return out;
+  };
+}
 
 // The methods an experiment or benchmark compares: the built-in lists by default; a project
 // passes its own (built-ins plus its descriptors). The caller owns the lists, which must outlive

@@ -22,6 +22,13 @@ struct Circle2KarimakiOptions {
     }
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("correction", correction);
+    visit("noise_sigma", noise_sigma);
+  }
 };
 
 // Karimäki's parameters relative to a reference point O (input units and frame): signed

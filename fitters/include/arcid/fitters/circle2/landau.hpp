@@ -22,6 +22,15 @@ struct Circle2LandauOptions {
   [[nodiscard]] OptionsError validate() const {
     return validate_iteration_options(max_iterations, gradient_tolerance);
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("start", start, kCircle2StartNames);
+    visit("max_iterations", max_iterations);
+    visit("gradient_tolerance", gradient_tolerance);
+    visit("accelerated", accelerated);
+  }
 };
 
 // Landau's fixed-point iteration: U. M. Landau, "Estimation of a circular arc center and its

@@ -23,6 +23,15 @@ struct Circle2LmOptions {
     if (initial_lambda > std::numeric_limits<double>::max()) return "initial_lambda is infinite";
     return validate_iteration_options(max_iterations, gradient_tolerance);
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("start", start, kCircle2StartNames);
+    visit("max_iterations", max_iterations);
+    visit("gradient_tolerance", gradient_tolerance);
+    visit("initial_lambda", initial_lambda);
+  }
 };
 
 // Levenberg–Marquardt geometric fit in the full parameters (a, b, R): minimise

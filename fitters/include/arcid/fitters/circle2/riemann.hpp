@@ -19,6 +19,13 @@ struct Circle2RiemannOptions {
     }
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("weighted", weighted);
+    visit("mean_square_radius", mean_square_radius);
+  }
 };
 
 // Riemann-sphere fit: B. Lillekjendlie, "Circular arcs fitted on a Riemann sphere", CVIU 67(3)

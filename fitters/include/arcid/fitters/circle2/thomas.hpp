@@ -11,6 +11,11 @@ struct Circle2ThomasOptions {
   // with R = 1 the centre is off by ~1e2).
   bool raw_power_sums = false;
   [[nodiscard]] OptionsError validate() const { return std::nullopt; }  // every value is valid
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("raw_power_sums", raw_power_sums);
+  }
 };
 
 // Thomas & Chan: S. M. Thomas, Y. T. Chan, "A simple approach for the estimation of circular arc

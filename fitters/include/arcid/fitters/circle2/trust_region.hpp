@@ -6,6 +6,10 @@ namespace arcid {
 
 struct Circle2TrustRegionOptions {
   enum class Strategy { levenberg_marquardt, dogleg };  // Ceres' TrustRegionStrategyType
+  static constexpr std::array<EnumName<Strategy>, 2> kStrategyNames{{
+      {"levenberg_marquardt", Strategy::levenberg_marquardt},
+      {"dogleg", Strategy::dogleg},
+  }};
 
   Circle2Start start = Circle2Start::hyper;
   Strategy strategy = Strategy::levenberg_marquardt;
@@ -18,6 +22,15 @@ struct Circle2TrustRegionOptions {
   double gradient_tolerance = 1e-12;
   [[nodiscard]] OptionsError validate() const {
     return validate_iteration_options(max_iterations, gradient_tolerance);
+  }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("start", start, kCircle2StartNames);
+    visit("strategy", strategy, kStrategyNames);
+    visit("max_iterations", max_iterations);
+    visit("gradient_tolerance", gradient_tolerance);
   }
 };
 

@@ -10,6 +10,12 @@ struct Circle3ConstrainedOptions {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+  }
 };
 
 // Sphere fit with the centre constrained to the fitted plane (dissertation §4.2 Step 2, eq. 11):

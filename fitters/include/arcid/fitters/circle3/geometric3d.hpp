@@ -11,6 +11,12 @@ struct Circle3Geometric3dOptions {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+  }
 };
 
 // The maximum-likelihood circle in space under i.i.d. isotropic Gaussian noise: minimise the sum

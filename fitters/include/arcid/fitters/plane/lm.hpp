@@ -12,6 +12,13 @@ struct PlaneLmOptions {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+    visit("column_scaling", column_scaling);
+  }
 };
 
 // Levenberg–Marquardt plane fit on the 4-parameter plane Ax + By + Cz + D = 0 (dissertation

@@ -19,6 +19,14 @@ struct PlaneTsvdGnOptions {
     }
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+    visit("column_scaling", column_scaling);
+    visit("relative_threshold", relative_threshold);
+  }
 };
 
 // Gauss–Newton plane fit whose step is the truncated-SVD solution of eq. 9 of the dissertation
