@@ -142,6 +142,12 @@ FitSummary prepare_axis_data(const AxisInput& input, const AxisNeeds& method, Ax
   return fit_success("prepared", 0, kNaN);
 }
 
+FitSummary prepare_axis_data(const AxisInput& input, const AxisNeeds& needs,
+                             const OptionsError& options_error, AxisData& data) {
+  if (options_error) return fit_failure(FitStatus::invalid_options, *options_error);
+  return prepare_axis_data(input, needs, data);
+}
+
 Eigen::Vector3d signed_direction(const AxisData& data, const Axis3& axis) {
   const Eigen::Vector3d d = axis.direction.normalized();
   double turn = 0.0;

@@ -47,6 +47,11 @@ struct AxisNeeds {
 // Fills `data`; a failure summary when the input cannot be used.
 FitSummary prepare_axis_data(const AxisInput& input, const AxisNeeds& needs, AxisData& data);
 
+// The same after the method's options check (`options_error`, its options' validate()): out of
+// range, invalid_options with validate()'s message before the input is read.
+FitSummary prepare_axis_data(const AxisInput& input, const AxisNeeds& needs,
+                             const OptionsError& options_error, AxisData& data);
+
 // The reported fit: `axis` (normalized, proximal frame) with the sign rule and the
 // reference-point rule applied, mapped back to the input unit; the data's diagnostics appended.
 AxisFit finish_axis(const AxisData& data, const Axis3& axis, const FitSummary& summary,

@@ -6,10 +6,11 @@
 #include "sphere_system.hpp"
 
 namespace arcid {
-AxisFit fit_axis_bcls(const AxisInput& input, const BclsOptions& options) {
+AxisFit fit_axis_bcls(const AxisInput& input, const AxisBclsOptions& options) {
   detail::AxisData data;
   detail::SphereSystem system;
-  if (const FitSummary s = detail::prepare_sphere_system(input, data, system); !s.ok()) {
+  if (const FitSummary s = detail::prepare_sphere_system(input, options.validate(), data, system);
+      !s.ok()) {
     return detail::failed_axis(data, s);
   }
   Eigen::Vector3d c = detail::hinge_centre(system, system.b);

@@ -57,9 +57,10 @@ class CircleAboutAxis final : public ceres::SizedCostFunction<2, 3, 3, 1, 1> {
 
 }  // namespace
 
-AxisFit fit_axis_geometric(const AxisInput& input, const GeometricAxisOptions& options) {
+AxisFit fit_axis_geometric(const AxisInput& input, const AxisGeometricOptions& options) {
   detail::AxisData data;
-  if (const FitSummary s = detail::prepare_axis_data(input, {}, data); !s.ok()) {
+  if (const FitSummary s = detail::prepare_axis_data(input, {}, options.validate(), data);
+      !s.ok()) {
     return detail::failed_axis(data, s);
   }
   const AxisFit start = fit_axis_bcls(input);

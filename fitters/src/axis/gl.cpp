@@ -7,7 +7,8 @@ namespace arcid {
 AxisFit fit_axis_gl(const AxisInput& input) {
   detail::AxisData data;
   detail::SphereSystem system;
-  if (const FitSummary s = detail::prepare_sphere_system(input, data, system); !s.ok()) {
+  if (const FitSummary s = detail::prepare_sphere_system(input, std::nullopt, data, system);
+      !s.ok()) {
     return detail::failed_axis(data, s);
   }
   const Eigen::Vector3d c = detail::hinge_centre(system, system.b);

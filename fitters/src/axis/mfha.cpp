@@ -39,9 +39,10 @@ HelicalAxis finite_helical_axis(const Eigen::Matrix3d& R, const Eigen::Vector3d&
 
 }  // namespace
 
-AxisFit fit_axis_mfha(const AxisInput& input, const MfhaOptions& options) {
+AxisFit fit_axis_mfha(const AxisInput& input, const AxisMfhaOptions& options) {
   detail::AxisData data;
-  if (const FitSummary s = detail::prepare_axis_data(input, {3, true}, data); !s.ok()) {
+  if (const FitSummary s = detail::prepare_axis_data(input, {3, true}, options.validate(), data);
+      !s.ok()) {
     return detail::failed_axis(data, s);
   }
   std::vector<detail::Pose> poses;

@@ -35,8 +35,9 @@ FitSummary build_sphere_system(const AxisData& data, SphereSystem& s) {
   return fit_success("closed form", 0, kNaN);
 }
 
-FitSummary prepare_sphere_system(const AxisInput& input, AxisData& data, SphereSystem& system) {
-  if (const FitSummary s = prepare_axis_data(input, {}, data); !s.ok()) return s;
+FitSummary prepare_sphere_system(const AxisInput& input, const OptionsError& options_error,
+                                 AxisData& data, SphereSystem& system) {
+  if (const FitSummary s = prepare_axis_data(input, {}, options_error, data); !s.ok()) return s;
   return build_sphere_system(data, system);
 }
 

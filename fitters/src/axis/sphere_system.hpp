@@ -24,8 +24,10 @@ struct SphereSystem {
 // fixes a centre; 1e-10 sits far above rounding, ~1e-16, and below a 0.1° arc's ~1e-7).
 FitSummary build_sphere_system(const AxisData& data, SphereSystem& system);
 
-// prepare_axis_data (point-based) then build_sphere_system: gl's and bcls's common start.
-FitSummary prepare_sphere_system(const AxisInput& input, AxisData& data, SphereSystem& system);
+// prepare_axis_data (point-based, after the options check: gl, without options, passes nullopt)
+// then build_sphere_system: gl's and bcls's common start.
+FitSummary prepare_sphere_system(const AxisInput& input, const OptionsError& options_error,
+                                 AxisData& data, SphereSystem& system);
 
 // The hinge solution of A c = rhs: the pseudo-inverse without the axis direction.
 Eigen::Vector3d hinge_centre(const SphereSystem& system, const Eigen::Vector3d& rhs);

@@ -203,9 +203,10 @@ std::optional<Eigen::Vector3d> direction_of(const AxisFit& fit) {
 
 }  // namespace
 
-AxisFit fit_axis_two_axis(const AxisInput& input, const TwoAxisFitOptions& options) {
+AxisFit fit_axis_two_axis(const AxisInput& input, const AxisTwoAxisOptions& options) {
   detail::AxisData data;
-  if (const FitSummary s = detail::prepare_axis_data(input, {3, true}, data); !s.ok()) {
+  if (const FitSummary s = detail::prepare_axis_data(input, {3, true}, options.validate(), data);
+      !s.ok()) {
     return detail::failed_axis(data, s);
   }
   constexpr int kMinFrames = 9;  // 8 independent rows fix vec(a1 a2ᵀ)

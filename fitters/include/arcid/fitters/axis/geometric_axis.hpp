@@ -3,8 +3,13 @@
 
 namespace arcid {
 
-struct GeometricAxisOptions {
-  int max_iterations = 2000;
+struct AxisGeometricOptions {
+  int max_iterations = 2000;  // Ceres iterations; status max_iterations when hit
+  // max_iterations ≥ 1.
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // The geometric (orthogonal-distance) axis fit as surveyed by Ehrig et al. 2007, J Biomech
@@ -16,7 +21,8 @@ struct GeometricAxisOptions {
 // fixed by d = 0 for the first marker seen in 3 frames, so c is its circle's centre. Ceres
 // Levenberg–Marquardt with analytic derivatives, a on SphereManifold<3>, started from bcls.
 // With one marker it is the geometric3d circle of the same points. Markers seen in fewer than 3
-// frames are left out. Diagnostics: rms_distance (input unit).
-AxisFit fit_axis_geometric(const AxisInput& input, const GeometricAxisOptions& options = {});
+// frames are left out. Diagnostics: rms_distance (input unit). invalid_options (input unread)
+// when options.validate() fails.
+AxisFit fit_axis_geometric(const AxisInput& input, const AxisGeometricOptions& options = {});
 
 }  // namespace arcid

@@ -3,8 +3,13 @@
 
 namespace arcid {
 
-struct TwoAxisFitOptions {
+struct AxisTwoAxisOptions {
   int max_iterations = 500;  // per start, screening included; status max_iterations when hit
+  // max_iterations ≥ 1.
+  [[nodiscard]] OptionsError validate() const {
+    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    return std::nullopt;
+  }
 };
 
 // The simultaneous two-revolute (2R) fit in the manner of van den Bogert, Smith & Nigg 1994,
@@ -36,6 +41,7 @@ struct TwoAxisFitOptions {
 // that its joint angle at the last kept frame is ≥ its angle at the first (ties: largest
 // component positive). rms_residual: rms ‖v̂ − v‖ (input unit). Diagnostics: excitation (the
 // null space's s₈/s₁: small when a joint hardly moves), starts (tried), best_start.
-AxisFit fit_axis_two_axis(const AxisInput& input, const TwoAxisFitOptions& options = {});
+// invalid_options (input unread) when options.validate() fails.
+AxisFit fit_axis_two_axis(const AxisInput& input, const AxisTwoAxisOptions& options = {});
 
 }  // namespace arcid
