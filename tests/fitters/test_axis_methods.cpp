@@ -1,7 +1,8 @@
 // The joint-axis family (axis_method.hpp): exact recovery by every method in any pose, with and
 // without a moving proximal segment; the sign and reference-point rules; the two-axis fit on a
 // combined motion; identities between methods; the bias of gl and its removal by bcls (seeded
-// Monte Carlo); and the status of every method on bad input.
+// Monte Carlo); the options' checked ranges and what in-range values do; and the status of every
+// method on bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +18,9 @@
 #include "arcid/core/lines.hpp"
 #include "arcid/core/units.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
+#include "arcid/fitters/axis/geometric_axis.hpp"
 #include "arcid/fitters/axis/gl.hpp"
+#include "arcid/fitters/axis/mfha.hpp"
 #include "arcid/fitters/axis/two_axis_fit.hpp"
 #include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/circle3/projected.hpp"
@@ -174,9 +177,11 @@ TEST(AxisMethods, TwoAxisSaysWhenItHitsTheIterationCap) {
   for (Eigen::Index i = 0; i < distal.positions.size(); ++i) {
     distal.positions.data()[i] += normal(engine);
   }
-  const AxisFit capped = fit_axis_two_axis({.distal = &distal}, {.max_iterations = 2});
-  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
-  ASSERT_TRUE(capped.second.has_value());  // the best estimate so far is still reported
+  for (const int cap : {1, 2}) {  // 1: the smallest valid cap
+    const AxisFit capped = fit_axis_two_axis({.distal = &distal}, {.max_iterations = cap});
+    EXPECT_EQ(capped.summary.status, FitStatus::max_iterations) << cap;
+    ASSERT_TRUE(capped.second.has_value());  // the best estimate so far is still reported
+  }
   const AxisFit full = fit_axis_two_axis({.distal = &distal});
   EXPECT_EQ(full.summary.status, FitStatus::ok) << full.summary.message;
   EXPECT_LT(full.summary.iterations, 5 * 500);
@@ -328,6 +333,109 @@ TEST(AxisStatistics, BclsRemovesTheFirstOrderBiasOfGlOnAShortArc) {
   // bcls: the bias cut at least tenfold, and resolved as such (its margin is > 3 SE).
   EXPECT_LT(std::abs(mean[1]) + 3.0 * se[1], 0.1 * mean[0])
       << "bcls mean " << mean[1] << " se " << se[1] << ", gl mean " << mean[0];
+}
+
+// --- options --------------------------------------------------------------------------------
+
+// Out of range: invalid_options naming the field, no axis, and the input unread (no pose
+// diagnostics either), even when the input itself is unusable.
+void expect_invalid(const AxisFit& fit, const std::string& field) {
+  EXPECT_EQ(fit.summary.status, FitStatus::invalid_options) << fit.summary.message;
+  EXPECT_FALSE(fit.summary.output_written);
+  EXPECT_NE(fit.summary.message.find(field), std::string_view::npos) << fit.summary.message;
+  EXPECT_FALSE(fit.axis.point.allFinite());
+  EXPECT_FALSE(fit.axis.direction.allFinite());
+  EXPECT_FALSE(fit.second.has_value());
+  EXPECT_TRUE(fit.diagnostics.empty());
+}
+
+TEST(AxisOptions, OutOfRangeValuesGiveInvalidOptionsBeforeTheInputIsRead) {
+  const gen::HingeScene scene = gen::ankle_scene();
+  const MarkerTrajectories distal =
+      gen::distal_trajectories(scene, gen::arc_angles(0.0, 40 * kRadiansPerDegree, 20));
+  ASSERT_TRUE(fit_axis_bcls({.distal = &distal}).summary.ok());
+  ASSERT_TRUE(fit_axis_geometric({.distal = &distal}).summary.ok());
+  ASSERT_TRUE(fit_axis_mfha({.distal = &distal}).summary.ok());
+  const MarkerTrajectories empty;
+  for (const MarkerTrajectories* t : {&distal, &empty}) {
+    SCOPED_TRACE(t == &distal ? "usable input" : "empty input");
+    const AxisInput input{.distal = t};
+    for (const int cap : {0, -1}) {
+      SCOPED_TRACE(cap);
+      expect_invalid(fit_axis_bcls(input, {.max_iterations = cap}), "max_iterations");
+      expect_invalid(fit_axis_geometric(input, {.max_iterations = cap}), "max_iterations");
+      expect_invalid(fit_axis_two_axis(input, {.max_iterations = cap}), "max_iterations");
+    }
+    for (const double tolerance : {-1e-12, kNaN}) {
+      expect_invalid(fit_axis_bcls(input, {.tolerance = tolerance}), "tolerance");
+    }
+    // 0 and below let a pair that does not rotate in (n = 0/0); no pair rotates by more than π.
+    for (const double angle :
+         {0.0, -0.1, kNaN, pi + 1e-9, std::numeric_limits<double>::infinity()}) {
+      SCOPED_TRACE(angle);
+      expect_invalid(fit_axis_mfha(input, {.min_angle = angle}), "min_angle");
+    }
+  }
+  // The documented ends of the ranges are valid.
+  EXPECT_FALSE(AxisBclsOptions{.tolerance = 0.0}.validate());
+  EXPECT_FALSE(AxisBclsOptions{.tolerance = std::numeric_limits<double>::infinity()}.validate());
+  EXPECT_FALSE(AxisMfhaOptions{.min_angle = pi}.validate());
+  EXPECT_FALSE(AxisMfhaOptions{.min_angle = 1e-300}.validate());
+}
+
+TEST(AxisOptions, BclsStopsAtItsIterationCapAndItsTolerance) {
+  const MarkerTrajectories t = one_marker(noisy_arc(0.5, false, 31));
+  const AxisFit full = fit_axis_bcls({.distal = &t});
+  ASSERT_TRUE(full.summary.ok()) << full.summary.message;
+  EXPECT_GT(full.summary.iterations, 1);  // noise: the first step is not the fixed point
+  const AxisFit capped = fit_axis_bcls({.distal = &t}, {.max_iterations = 1});
+  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
+  EXPECT_EQ(capped.summary.iterations, 1);
+  ASSERT_TRUE(capped.summary.output_written);
+  EXPECT_GT((capped.axis.point - full.axis.point).norm(), 0.0);
+  // tolerance +∞ accepts the first step: the same iterate as the cap of 1, reported as converged.
+  const AxisFit one_step =
+      fit_axis_bcls({.distal = &t}, {.tolerance = std::numeric_limits<double>::infinity()});
+  EXPECT_TRUE(one_step.summary.ok());
+  EXPECT_EQ(one_step.summary.iterations, 1);
+  EXPECT_EQ(one_step.axis.point, capped.axis.point);
+}
+
+TEST(AxisOptions, GeometricAxisStopsAtItsIterationCap) {
+  const MarkerTrajectories t = one_marker(noisy_arc(0.5, false, 32));
+  const AxisFit full = fit_axis_geometric({.distal = &t});
+  ASSERT_TRUE(full.summary.ok()) << full.summary.message;
+  EXPECT_GT(full.summary.iterations, 1);
+  const AxisFit capped = fit_axis_geometric({.distal = &t}, {.max_iterations = 1});
+  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations) << capped.summary.message;
+  EXPECT_EQ(capped.summary.iterations, 1);
+  EXPECT_TRUE(capped.summary.output_written);
+  EXPECT_TRUE(capped.axis.point.allFinite());
+}
+
+TEST(AxisOptions, MfhaUsesOnlyPairsRotatingByTheMinimumAngle) {
+  // 12 frames evenly over 40°: pair (i, j) rotates by (j − i)·40°/11.
+  const gen::HingeScene scene = gen::ankle_scene();
+  auto angles = gen::arc_angles(0.0, 40 * kRadiansPerDegree, 12);
+  const MarkerTrajectories distal = gen::distal_trajectories(scene, angles);
+  const AxisInput input{.distal = &distal};
+  EXPECT_EQ(fit_axis_mfha(input).diagnostic("pairs"), 66.0);  // every pair rotates by ≥ 1°
+  // Above the largest rotation (40°) no pair is left.
+  EXPECT_EQ(fit_axis_mfha(input, {.min_angle = 41 * kRadiansPerDegree}).summary.status,
+            FitStatus::degenerate_input);
+  // Just below it only the pair of the first and last frames: still the exact axis.
+  const AxisFit widest = fit_axis_mfha(input, {.min_angle = 39 * kRadiansPerDegree});
+  ASSERT_TRUE(widest.summary.ok());
+  EXPECT_EQ(widest.diagnostic("pairs"), 1.0);
+  EXPECT_LE(angle_between_lines(widest.axis.direction, scene.axis.direction), kExact);
+  // A pause (the first two frames identical, a pair with no rotation, which has no axis) is
+  // skipped by the default; with min_angle = 0 it made the whole fit numerical_failure.
+  angles.insert(angles.begin(), angles.front());
+  const MarkerTrajectories paused = gen::distal_trajectories(scene, angles);
+  const AxisFit fit = fit_axis_mfha({.distal = &paused});
+  ASSERT_TRUE(fit.summary.ok()) << fit.summary.message;
+  EXPECT_EQ(fit.diagnostic("pairs"), 78.0 - 1.0);
+  EXPECT_LE(angle_between_lines(fit.axis.direction, scene.axis.direction), kExact);
 }
 
 // --- bad input ----------------------------------------------------------------------------

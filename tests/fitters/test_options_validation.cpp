@@ -7,6 +7,10 @@
 #include <numbers>
 #include <string>
 
+#include "arcid/fitters/axis/bcls.hpp"
+#include "arcid/fitters/axis/geometric_axis.hpp"
+#include "arcid/fitters/axis/mfha.hpp"
+#include "arcid/fitters/axis/two_axis_fit.hpp"
 #include "arcid/fitters/circle2/chernov_lesort.hpp"
 #include "arcid/fitters/circle2/hyper.hpp"
 #include "arcid/fitters/circle2/karimaki.hpp"
@@ -77,6 +81,10 @@ TEST(OptionsValidation, DefaultsAreValid) {
   EXPECT_FALSE(Circle3ProjectedOptions{}.validate());
   EXPECT_FALSE(Circle3Geometric3dOptions{}.validate());
   EXPECT_FALSE(TwoAxisOptions{}.validate());
+  EXPECT_FALSE(AxisBclsOptions{}.validate());
+  EXPECT_FALSE(AxisGeometricOptions{}.validate());
+  EXPECT_FALSE(AxisMfhaOptions{}.validate());
+  EXPECT_FALSE(AxisTwoAxisOptions{}.validate());
 }
 
 // max_iterations = -1 used to be ignored by lm, to stop landau at once and to make trust-region
