@@ -9,8 +9,9 @@
 
 #include "arcid/core/marker_io.hpp"
 #include "arcid/fitters/axis_method.hpp"
-#include "commands.hpp"
 #include "arcid/interchange/json_codec.hpp"
+#include "commands.hpp"
+#include "method_args.hpp"
 
 namespace arcid::cli {
 namespace {
@@ -40,9 +41,7 @@ Eigen::Vector3d parse_point(const std::string& text) {
   return p;
 }
 
-nlohmann::ordered_json axis_json(const Axis3& axis) {
-  return interchange::axis_to_json(axis);
-}
+nlohmann::ordered_json axis_json(const Axis3& axis) { return interchange::axis_to_json(axis); }
 
 std::string vector_text(const Eigen::Vector3d& x) {
   std::ostringstream os;
@@ -60,6 +59,7 @@ void add_axis_command(CLI::App& app, int& exit_code) {
     std::string proximal;
     std::string markers;
     std::string reference;
+    std::vector<std::string> options;
     bool json = false;
   };
   static Args args;
@@ -75,12 +75,15 @@ void add_axis_command(CLI::App& app, int& exit_code) {
                   "Distal markers to use, comma separated (arc methods: the first)");
   cmd->add_option("--reference", args.reference,
                   "x,y,z: the axis point is the one nearest to it (default: distal centroid)");
+  add_named_options(cmd, "--option", args.options, "method (mfha's min_angle in radians)");
   cmd->add_flag("--json", args.json, "Machine-readable output");
   cmd->callback([&exit_code] {
     const AxisMethod* method = find_axis_method(args.method);
     if (method == nullptr) {
       throw std::invalid_argument("unknown axis method '" + args.method + "' (see `arcid list`)");
     }
+    const ConfiguredFit<AxisFitFn> configured =
+        fit_with_option_args(*method, args.options, "--option");
     MarkerTrajectories distal = read_markers(args.distal);
     if (!args.markers.empty()) distal = select_markers(distal, split_list(args.markers));
     std::optional<MarkerTrajectories> proximal;
@@ -94,7 +97,7 @@ void add_axis_command(CLI::App& app, int& exit_code) {
     }
     AxisInput input{.distal = &distal, .proximal = proximal ? &*proximal : nullptr};
     if (!args.reference.empty()) input.reference = parse_point(args.reference);
-    const AxisFit fit = method->fit(input);
+    const AxisFit fit = configured.fit(input);
     const std::string units = distal.units.empty() ? "input" : distal.units;
     if (args.json) {
       nlohmann::ordered_json out = {{"method", method->name},
@@ -114,6 +117,7 @@ void add_axis_command(CLI::App& app, int& exit_code) {
       for (const auto& d : fit.diagnostics) diagnostics[d.name] = d.value;
       out["diagnostics"] = diagnostics;
       out["units"] = {{"length", units}, {"angle", "rad"}};
+      out["options"] = options_json(configured.fields);
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout.precision(12);

@@ -68,7 +68,8 @@ void add_list_command(CLI::App& app, int& exit_code) {
                                {"min_markers", m.min_markers},
                                {"pose_based", m.pose_based},
                                {"axes", m.axes},
-                               {"reference", m.reference}});
+                               {"reference", m.reference},
+                               {"options", option_fields_json(fit_with_options(m, {}).fields)}});
       }
       std::cout << out.dump(2) << '\n';
     } else {

@@ -106,27 +106,6 @@ Circle3FitFn projected(Circle2FitFn fit2) {
   };
 }
 
-// `method`'s with_options, or for a method without one its fit when no option is given.
-template <typename FitFn, typename Method>
-ConfiguredFit<FitFn> configure(const Method& method, std::span<const NamedOption> given) {
-  if (method.with_options) return method.with_options(given);
-  ConfiguredFit<FitFn> out;
-  if (given.empty()) {
-    out.fit = method.fit;
-  } else {
-    out.error = detail::unknown_option(given.front(), {});
-  }
-  return out;
-}
-
-template <typename FitFn, typename Method>
-ConfiguredFit<FitFn> configure_named(const Method& method, std::span<const NamedOption> given) {
-  ConfiguredFit<FitFn> out = configure<FitFn>(method, given);
-  if (out.error)
-    out.error->message = "method '" + std::string(method.name) + "': " + out.error->message;
-  return out;
-}
-
 const std::array kCircle2Methods{
     circle2_entry<fit_circle_hyper>("hyper", MethodFamily::algebraic,
                                     "Al-Sharadqah & Chernov 2009, EJS 3:886, sec. 7 (HyperSVD)",
@@ -236,7 +215,7 @@ std::vector<Circle3Method> make_circle3_methods(std::span<const Circle2Method> c
          "dissertation sec. 4.3 Step 2, eq. 12 + " + std::string(m.reference),
          projected([fit2](Points2 p) { return fit2->fit(p); }), m.invariance, m.geometric_minimum,
          fit2, [fit2](std::span<const NamedOption> given) {
-           ConfiguredFit<Circle2FitFn> in = configure<Circle2FitFn>(*fit2, given);
+           ConfiguredFit<Circle2FitFn> in = detail::configured(*fit2, given);
            return ConfiguredFit<Circle3FitFn>{in.error ? nullptr : projected(std::move(in.fit)),
                                               std::move(in.fields), std::move(in.error)};
          }});
@@ -260,15 +239,15 @@ const Circle3Method* find_circle3_method(std::string_view name,
 
 ConfiguredFit<Circle2FitFn> fit_with_options(const Circle2Method& method,
                                              std::span<const NamedOption> given) {
-  return configure_named<Circle2FitFn>(method, given);
+  return detail::configured_named(method, given);
 }
 ConfiguredFit<PlaneFitFn> fit_with_options(const PlaneMethod& method,
                                            std::span<const NamedOption> given) {
-  return configure_named<PlaneFitFn>(method, given);
+  return detail::configured_named(method, given);
 }
 ConfiguredFit<Circle3FitFn> fit_with_options(const Circle3Method& method,
                                              std::span<const NamedOption> given) {
-  return configure_named<Circle3FitFn>(method, given);
+  return detail::configured_named(method, given);
 }
 
 std::vector<Circle3Method> MethodSet::circle3() const {

@@ -108,7 +108,7 @@ def methods():
     return _wrap(_arcid.methods() + _arcid.axis_methods())
 
 
-def axis(distal, method="sara", proximal=None, reference=None, marker=0):
+def axis(distal, method="sara", proximal=None, reference=None, marker=0, **options):
     """A joint axis from marker trajectories, as ``arcid axis``: ``distal`` (and ``proximal``)
     are (frames, markers, 3) arrays, or (frames, 3) for one marker, in the lab frame; missing
     observations are NaN in all three coordinates. ``method`` is a name of the axis family
@@ -118,9 +118,11 @@ def axis(distal, method="sara", proximal=None, reference=None, marker=0):
     Returns status, ok, message, iterations, the axis ``point`` (nearest ``reference``, default
     the distal markers' centroid) and unit ``direction`` in the lab frame of the first kept
     frame, the method's ``diagnostics``, and for ``two-axis`` the ``second`` axis with its D-H
-    row ``dh`` and ``rms_residual``. The fit runs without the GIL.
+    row ``dh`` and ``rms_residual``. The fit runs without the GIL. ``options`` are the
+    method's by name, as ``fit_circle``'s (bcls: max_iterations, tolerance; geometric-axis and
+    two-axis: max_iterations; mfha: min_angle in radians; ``methods()`` lists them).
     """
-    return _wrap(_arcid.axis(distal, method, proximal, reference, marker))
+    return _wrap(_arcid.axis(distal, method, proximal, reference, marker, options))
 
 
 def experiments():

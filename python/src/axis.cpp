@@ -6,6 +6,7 @@
 #include "arcid/fitters/axis_method.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "method_options.hpp"
 #include "results.hpp"
 
 namespace arcid::py_binding {
@@ -39,7 +40,7 @@ MarkerTrajectories marker_array(py::handle obj, const char* what) {
 }
 
 py::dict axis_fit(py::handle distal, const std::string& method, py::object proximal,
-                  py::object reference, int marker) {
+                  py::object reference, int marker, const py::dict& options) {
   const AxisMethod* m = find_axis_method(method);
   if (m == nullptr) {
     std::string names;
@@ -66,10 +67,11 @@ py::dict axis_fit(py::handle distal, const std::string& method, py::object proxi
                           std::to_string(d.markers() - 1) + "), got " + std::to_string(marker));
   }
   input.marker = marker;
+  const AxisFitFn fit_fn = axis_fit_with_options(*m, options);
   AxisFit fit;
   {
     py::gil_scoped_release release;
-    fit = m->fit(input);
+    fit = fit_fn(input);
   }
   py::dict out = summary_dict(fit.summary);
   out["method"] = m->name;
@@ -105,6 +107,7 @@ py::list axis_method_list() {
     d["pose_based"] = m.pose_based;
     d["axes"] = m.axes;
     d["reference"] = m.reference;
+    add_option_fields(d, fit_with_options(m, {}).fields);
     out.append(d);
   }
   return out;
@@ -114,7 +117,7 @@ py::list axis_method_list() {
 
 void bind_axis(py::module_& m) {
   m.def("axis", &axis_fit, py::arg("distal"), py::arg("method"), py::arg("proximal"),
-        py::arg("reference"), py::arg("marker"));
+        py::arg("reference"), py::arg("marker"), py::arg("options"));
   m.def("axis_methods", &axis_method_list);
 }
 

@@ -63,6 +63,10 @@ Circle3FitFn circle3_fit_with_options(const Circle3Method& method, const py::dic
   return fit_or_raise(fit_with_options(method, named_options(method.name, options)));
 }
 
+AxisFitFn axis_fit_with_options(const AxisMethod& method, const py::dict& options) {
+  return fit_or_raise(fit_with_options(method, named_options(method.name, options)));
+}
+
 void add_option_fields(py::dict& d, std::span<const OptionField> fields) {
   py::dict defaults, choices;
   for (const OptionField& f : fields) {

@@ -6,6 +6,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "arcid/fitters/axis_method.hpp"
 #include "arcid/fitters/registry.hpp"
 
 namespace arcid::py_binding {
@@ -16,6 +17,7 @@ namespace py = pybind11;
 Circle2FitFn circle2_fit_with_options(const Circle2Method& method, const py::dict& options);
 PlaneFitFn plane_fit_with_options(const PlaneMethod& method, const py::dict& options);
 Circle3FitFn circle3_fit_with_options(const Circle3Method& method, const py::dict& options);
+AxisFitFn axis_fit_with_options(const AxisMethod& method, const py::dict& options);
 
 // d["options"] = {name: value the method runs with}, d["choices"] = {name: allowed names} for
 // the choice options (methods()).

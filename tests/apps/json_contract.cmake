@@ -106,3 +106,16 @@ arcid_json_test(list_options
   CHECKS circle2.6.name==lm circle2.6.options.0.name==start circle2.6.options.0.default==hyper
          circle2.6.options.0.choices.2==kasa circle2.6.options.1.name==max_iterations
          circle2.6.options.1.type==int circle2.6.options.1.default=100 plane.1.options.1.type==bool)
+# arcid axis --option: mfha's min_angle (radians) above the fixture's largest pair rotation leaves
+# no pair; options are echoed; a method without options takes none.
+arcid_json_test(axis_option_min_angle
+  ARGS axis --method mfha --distal ${FIXTURES}/hinge_distal.csv --option min_angle=3 --json
+       EXIT 1
+  CHECKS status==degenerate_input options.min_angle=3)
+arcid_json_test(axis_option_echo
+  ARGS axis --method bcls --distal ${FIXTURES}/hinge_distal.csv --option tolerance=1e-9 --json
+       EXIT 0
+  CHECKS status==ok options.tolerance=1e-9 options.max_iterations=1000)
+arcid_cli_test(axis_option_none
+  ARGS axis --method sara --distal ${FIXTURES}/hinge_distal.csv --option max_iterations=3
+  EXIT 2 STDERR "method 'sara': no option 'max_iterations' \\(it takes none\\)")

@@ -440,6 +440,49 @@ TEST(AxisOptions, MfhaUsesOnlyPairsRotatingByTheMinimumAngle) {
 
 // --- bad input ----------------------------------------------------------------------------
 
+// Options by name (docs/conventions.md §5.3): each method's listed fields, given back with their
+// listed values, run the same fit bit for bit, and a field set by name acts as in code.
+TEST(AxisOptions, ByNameListTheDefaultsAndActAsInCode) {
+  const MovingArc a = moving_arc(-10.0, 50.0, 12);
+  const AxisInput input{.distal = &a.distal, .proximal = &a.proximal};
+  int with_options = 0;
+  for (const AxisMethod& m : axis_methods()) {
+    if (m.axes == 2) continue;  // two-axis needs both joints to move: covered below
+    const ConfiguredFit<AxisFitFn> listed = fit_with_options(m, {});
+    ASSERT_FALSE(listed.error) << m.name;
+    std::vector<NamedOption> all;
+    for (const OptionField& f : listed.fields) all.push_back({f.name, f.value});
+    const ConfiguredFit<AxisFitFn> again = fit_with_options(m, all);
+    ASSERT_FALSE(again.error) << m.name;
+    const AxisFit plain = m.fit(input), by_name = again.fit(input);
+    EXPECT_EQ(plain.summary.status, by_name.summary.status) << m.name;
+    EXPECT_EQ(plain.summary.iterations, by_name.summary.iterations) << m.name;
+    EXPECT_EQ(plain.axis.point, by_name.axis.point) << m.name;
+    EXPECT_EQ(plain.axis.direction, by_name.axis.direction) << m.name;
+    with_options += m.with_options ? 1 : 0;
+  }
+  EXPECT_EQ(with_options, 3);  // bcls, geometric-axis, mfha
+  const std::vector<NamedOption> one{{"max_iterations", std::int64_t{1}}};
+  const ConfiguredFit<AxisFitFn> bcls = fit_with_options(*find_axis_method("bcls"), one);
+  ASSERT_FALSE(bcls.error);
+  const MarkerTrajectories noisy = one_marker(noisy_arc(0.5, false, 31));  // exact: 1 step
+  const AxisFit capped = bcls.fit({.distal = &noisy});
+  EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
+  EXPECT_EQ(capped.axis.point, fit_axis_bcls({.distal = &noisy}, {.max_iterations = 1}).axis.point);
+  const ConfiguredFit<AxisFitFn> two = fit_with_options(*find_axis_method("two-axis"), one);
+  ASSERT_FALSE(two.error);
+  ASSERT_EQ(two.fields.size(), 1u);
+  EXPECT_EQ(two.fields[0].value, OptionValue(std::int64_t{1}));
+  const std::vector<NamedOption> angle{{"min_angle", 0.5}};
+  const ConfiguredFit<AxisFitFn> mfha = fit_with_options(*find_axis_method("mfha"), angle);
+  ASSERT_FALSE(mfha.error);
+  EXPECT_EQ(mfha.fit(input).diagnostic("pairs"),
+            fit_axis_mfha(input, {.min_angle = 0.5}).diagnostic("pairs"));
+  const ConfiguredFit<AxisFitFn> sara = fit_with_options(*find_axis_method("sara"), one);
+  ASSERT_TRUE(sara.error);
+  EXPECT_EQ(sara.error->message, "method 'sara': no option 'max_iterations' (it takes none)");
+}
+
 FitStatus status_of(const AxisMethod& m, const AxisInput& input) {
   return m.fit(input).summary.status;
 }

@@ -97,3 +97,18 @@ def test_one_marker_array_and_bad_input():
     nan = hinge()
     nan[3, 1, 0] = np.nan
     assert arcid.axis(nan, "gl").status == "non_finite_input"
+
+
+def test_options_by_name():
+    by_name = {m.name: m for m in arcid.methods() if m.kind == "axis"}
+    assert by_name["bcls"].options == {"max_iterations": 1000, "tolerance": 1e-12}
+    assert by_name["mfha"].options["min_angle"] == pytest.approx(np.pi / 180, rel=1e-15)
+    assert by_name["sara"].options == {}
+    # Above the largest pair rotation (1.2 rad) no pair is left.
+    assert arcid.axis(hinge(), "mfha", min_angle=1.3).status == "degenerate_input"
+    assert arcid.axis(hinge(), "mfha", min_angle=1.1).ok
+    assert arcid.axis(hinge(), "mfha", min_angle=0.0).status == "invalid_options"
+    with pytest.raises(TypeError, match="method 'sara': no option 'max_iterations'"):
+        arcid.axis(hinge(), "sara", max_iterations=3)
+    with pytest.raises(TypeError, match="option 'max_iterations' must be an integer"):
+        arcid.axis(hinge(), "two-axis", max_iterations=2.5)

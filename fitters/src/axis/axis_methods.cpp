@@ -24,6 +24,14 @@ AxisFit with_defaults(const AxisInput& input) {
   }
 }
 
+// The with_options of fit_axis_<name>(input, options): the same defaults as with_defaults.
+template <auto Fit, typename Options>
+WithOptionsFn<AxisFitFn> by_name() {
+  return options_by_name<AxisFitFn>(Options{}, [](const Options& o) -> AxisFitFn {
+    return [o](const AxisInput& input) { return Fit(input, o); };
+  });
+}
+
 }  // namespace
 
 double AxisFit::diagnostic(std::string_view name) const {
@@ -40,10 +48,10 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
        &with_defaults<fit_axis_gl>},
       {"bcls", F::iterative, 1, false, 1,
        "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)",
-       &with_defaults<fit_axis_bcls>},
+       &with_defaults<fit_axis_bcls>, by_name<fit_axis_bcls, AxisBclsOptions>()},
       {"geometric-axis", F::geometric, 1, false, 1,
        "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)",
-       &with_defaults<fit_axis_geometric>},
+       &with_defaults<fit_axis_geometric>, by_name<fit_axis_geometric, AxisGeometricOptions>()},
       {"sara", F::algebraic, 3, true, 1, "Ehrig et al. 2007, J Biomech 40:2150, eq. 2 (SARA)",
        &with_defaults<fit_axis_sara>},
       {"att", F::algebraic, 3, true, 1,
@@ -51,17 +59,17 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
        &with_defaults<fit_axis_att>},
       {"mfha", F::algebraic, 3, true, 1,
        "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))",
-       &with_defaults<fit_axis_mfha>},
+       &with_defaults<fit_axis_mfha>, by_name<fit_axis_mfha, AxisMfhaOptions>()},
       {"two-axis", F::geometric, 3, true, 2,
        "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)",
-       &with_defaults<fit_axis_two_axis>},
+       &with_defaults<fit_axis_two_axis>, by_name<fit_axis_two_axis, AxisTwoAxisOptions>()},
   };
   for (const auto& p : planes) {
     for (const auto& c : circle3) {
       methods.push_back({"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
                          "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
-                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); }, &p,
-                         &c});
+                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); },
+                         nullptr, &p, &c});
     }
   }
   return methods;
@@ -71,6 +79,11 @@ std::span<const AxisMethod> axis_methods() {
   static const std::vector<AxisMethod> methods =
       make_axis_methods(plane_methods(), circle3_methods());
   return methods;
+}
+
+ConfiguredFit<AxisFitFn> fit_with_options(const AxisMethod& method,
+                                          std::span<const NamedOption> given) {
+  return detail::configured_named(method, given);
 }
 
 const AxisMethod* find_axis_method(std::string_view name, std::span<const AxisMethod> methods) {

@@ -88,14 +88,19 @@ struct AxisMethod {
   int axes;               // 1, or 2 (two-axis)
   std::string reference;  // paper and equation
   AxisFitFn fit;
-  const PlaneMethod* plane = nullptr;     // arc:... only
-  const Circle3Method* circle = nullptr;  // arc:... only
+  WithOptionsFn<AxisFitFn> with_options = nullptr;  // registry.hpp; none for gl, sara, att, arc:...
+  const PlaneMethod* plane = nullptr;               // arc:... only
+  const Circle3Method* circle = nullptr;            // arc:... only
 };
 
 // gl, bcls, geometric-axis, sara, att, mfha, two-axis, then arc:<p>+<c> for every plane method p
 // and 3D circle method c of `circle3` (which must outlive the entries).
 std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
                                           std::span<const Circle3Method> circle3);
+
+// The method with options given by name, as fit_with_options of registry.hpp.
+ConfiguredFit<AxisFitFn> fit_with_options(const AxisMethod& method,
+                                          std::span<const NamedOption> given);
 
 // make_axis_methods(plane_methods(), circle3_methods()), built once.
 std::span<const AxisMethod> axis_methods();

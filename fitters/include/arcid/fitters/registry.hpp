@@ -129,6 +129,35 @@ ConfiguredFit<PlaneFitFn> fit_with_options(const PlaneMethod& method,
 ConfiguredFit<Circle3FitFn> fit_with_options(const Circle3Method& method,
                                              std::span<const NamedOption> given);
 
+namespace detail {
+
+// `method`'s with_options; for a descriptor without one, its fit when no option is given.
+template <typename Method>
+ConfiguredFit<decltype(Method::fit)> configured(const Method& method,
+                                                std::span<const NamedOption> given) {
+  if (method.with_options) return method.with_options(given);
+  ConfiguredFit<decltype(Method::fit)> out;
+  if (given.empty()) {
+    out.fit = method.fit;
+  } else {
+    out.error = unknown_option(given.front(), {});
+  }
+  return out;
+}
+
+// The same, with the method's name in front of an error (fit_with_options).
+template <typename Method>
+ConfiguredFit<decltype(Method::fit)> configured_named(const Method& method,
+                                                      std::span<const NamedOption> given) {
+  auto out = configured(method, given);
+  if (out.error) {
+    out.error->message = "method '" + std::string(method.name) + "': " + out.error->message;
+  }
+  return out;
+}
+
+}  // namespace detail
+
 // A with_options for a method `fit(points[, ...], options)` whose options struct lists its
 // fields (core/named_options.hpp): `bind(options)` returns the fit with those options, `base`
 // are the entry's own. For a project's own descriptors as for the built-in ones.

@@ -17,6 +17,13 @@ struct AxisBclsOptions {
     if (!(tolerance >= 0.0)) return "tolerance must be non-negative, not NaN";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+    visit("tolerance", tolerance);
+  }
 };
 
 // Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40: bias-compensated gl. From the gl

@@ -10,6 +10,12 @@ struct AxisGeometricOptions {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+  }
 };
 
 // The geometric (orthogonal-distance) axis fit as surveyed by Ehrig et al. 2007, J Biomech

@@ -18,6 +18,12 @@ struct AxisMfhaOptions {
     if (!(min_angle > 0.0 && min_angle <= std::numbers::pi)) return "min_angle must be in (0, pi]";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("min_angle", min_angle);
+  }
 };
 
 // Mean finite helical axis, Ehrig & Heller 2019, J Biomech 84:4 (weights w = sin²(φ/2), all

@@ -10,6 +10,12 @@ struct AxisTwoAxisOptions {
     if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
     return std::nullopt;
   }
+
+  // The fields settable by name (core/named_options.hpp).
+  template <typename Visit>
+  void fields(Visit&& visit) {
+    visit("max_iterations", max_iterations);
+  }
 };
 
 // The simultaneous two-revolute (2R) fit in the manner of van den Bogert, Smith & Nigg 1994,
