@@ -79,6 +79,11 @@ report-spearman-unnormalised	reports/src/rank_correlation.cpp	test_reports	^Rank
 report-fitter-column-swapped	reports/src/section_fitter_comparison.cpp	test_report_rendering	^ReportRendering\.	fmt(summary.number(r, "q_mean_ratio_converged")),	fmt(summary.number(r, "q_median_ratio_converged")),
 report-se-rounding-3-digits	reports/src/section_common.cpp	test_report_rendering	^ReportRendering\.	return fmt(v) + " ± " + fmt(se, 2);	return fmt(v) + " ± " + fmt(se, 3);
 report-se-difference-summed	reports/src/findings.cpp	test_report_rendering	^ReportRendering\.	c.se_difference = std::hypot(c.better.se, c.worse.se);	c.se_difference = c.better.se + c.worse.se;
+named-options-int-range	core/include/arcid/core/named_options.hpp	test_core	^NamedOptions\.	*i <= std::numeric_limits<int>::max()) {	*i <= std::numeric_limits<std::int64_t>::max()) {
+named-options-real-takes-int	core/include/arcid/core/named_options.hpp	test_core	^NamedOptions\.	if (i != nullptr) return void(field = static_cast<double>(*i));	if (i != nullptr && *i == 0) return void(field = 0.0);
+registry-variant-options-base	fitters/src/registry.cpp	test_fitters_options	^OptionsByName\.	.with_options = options_by_name<Circle2FitFn>(options, bind)};	.with_options = options_by_name<Circle2FitFn>(OptionsOf<Fit>{}, bind)};
+registry-projected-options-dropped	fitters/src/registry.cpp	test_fitters_options	^OptionsByName\.	in.error ? nullptr : projected(std::move(in.fit)),	in.error ? nullptr : projected(fit2->fit),
+axis-options-by-name-dropped	fitters/src/axis/axis_methods.cpp	test_fitters_axis_methods	^AxisOptions\.	return [o](const AxisInput& input) { return Fit(input, o); };	return [o](const AxisInput& input) { return Fit(input, o.validate() ? o : Options{}); };
 CATALOGUE
 }
 
