@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -68,12 +69,19 @@ auto fit_with_option_args(const Method& method, const std::vector<std::string>& 
   return configured;
 }
 
+// An option's value in JSON. JSON has no NaN or infinity: those are the text "nan", "inf" or
+// "-inf", which --option reads back as the same value.
+inline nlohmann::ordered_json option_json(const OptionValue& value) {
+  if (const auto* d = std::get_if<double>(&value); d != nullptr && !std::isfinite(*d)) {
+    return option_value_text(value);
+  }
+  return std::visit([](const auto& v) { return nlohmann::ordered_json(v); }, value);
+}
+
 // {name: value} of the options a fit ran with, for --json output.
 inline nlohmann::ordered_json options_json(const std::vector<OptionField>& fields) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const OptionField& f : fields) {
-    std::visit([&](const auto& v) { out[f.name] = v; }, f.value);
-  }
+  for (const OptionField& f : fields) out[f.name] = option_json(f.value);
   return out;
 }
 
@@ -81,8 +89,8 @@ inline nlohmann::ordered_json options_json(const std::vector<OptionField>& field
 inline nlohmann::ordered_json option_fields_json(const std::vector<OptionField>& fields) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const OptionField& f : fields) {
-    nlohmann::ordered_json field = {{"name", f.name}, {"type", f.type}};
-    std::visit([&](const auto& v) { field["default"] = v; }, f.value);
+    nlohmann::ordered_json field = {
+        {"name", f.name}, {"type", f.type}, {"default", option_json(f.value)}};
     if (!f.choices.empty()) field["choices"] = f.choices;
     out.push_back(field);
   }

@@ -1,5 +1,6 @@
 #include "arcid/core/named_options.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -13,12 +14,11 @@ OptionValue parse_option_value(std::string_view text) {
   const char* last = first + text.size();
   std::int64_t integer = 0;
   if (const auto [end, ec] = std::from_chars(first, last, integer);
-      ec == std::errc{} && end == last && !text.empty()) {
+      ec == std::errc{} && end == last) {
     return integer;
   }
   double real = 0.0;
-  if (const auto [end, ec] = std::from_chars(first, last, real);
-      ec == std::errc{} && end == last && !text.empty()) {
+  if (const auto [end, ec] = std::from_chars(first, last, real); ec == std::errc{} && end == last) {
     return real;
   }
   return std::string(text);
@@ -29,9 +29,9 @@ std::string option_value_text(const OptionValue& value) {
   if (const auto* i = std::get_if<std::int64_t>(&value)) return std::to_string(*i);
   if (const auto* d = std::get_if<double>(&value)) {
     if (std::isnan(*d)) return "nan";  // to_chars' spelling varies with the sign bit
-    std::array<char, 32> buffer{};
-    const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d);
-    return ec == std::errc{} ? std::string(buffer.data(), end) : std::string("?");
+    std::array<char, 32> buffer{};     // the longest shortest form, -2.2250738585072014e-308, is 24
+    char* end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d).ptr;
+    return std::string(buffer.data(), end);
   }
   return std::get<std::string>(value);
 }
@@ -41,7 +41,11 @@ namespace detail {
 std::string describe_given(const OptionValue& value) {
   if (std::holds_alternative<bool>(value)) return "the boolean " + option_value_text(value);
   if (std::holds_alternative<std::int64_t>(value)) return "the integer " + option_value_text(value);
-  if (std::holds_alternative<double>(value)) return "the number " + option_value_text(value);
+  if (const auto* d = std::get_if<double>(&value)) {
+    // 2.0 given for an integer must not read "got the number 2".
+    const bool whole = std::isfinite(*d) && std::trunc(*d) == *d && std::abs(*d) < 1e15;
+    return "the number " + option_value_text(value) + (whole ? ".0" : "");
+  }
   return "the text '" + option_value_text(value) + "'";
 }
 

@@ -21,6 +21,7 @@
 #include "arcid/fitters/plane/lm.hpp"
 #include "arcid/fitters/plane/svd.hpp"
 #include "arcid/fitters/plane/tsvd_gn.hpp"
+#include "options_of.hpp"
 
 namespace arcid {
 namespace {
@@ -33,15 +34,7 @@ constexpr Invariance kFullyInvariant{};
 constexpr bool kGeometricMinimum = true;
 constexpr bool kNotGeometricMinimum = false;
 
-// The options struct of a fitter `Result fit(points, const Options&)`.
-template <typename Fn>
-struct FitOptions;
-template <typename Result, typename Points, typename Options>
-struct FitOptions<Result (*)(Points, const Options&)> {
-  using type = Options;
-};
-template <auto Fit>
-using OptionsOf = typename FitOptions<decltype(Fit)>::type;
+using detail::OptionsOf;
 
 // A registry entry runs Fit with `options` (the defaults, or a named variant's), and its
 // with_options starts from the same options, so the two cannot disagree.

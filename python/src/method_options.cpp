@@ -2,6 +2,7 @@
 
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,29 +10,45 @@
 namespace arcid::py_binding {
 namespace {
 
-// Python's bool is an int, so it is tested first.
+// A Python value as an option's: bool or numpy.bool_ → bool; an integer (int, numpy integers:
+// anything with __index__) → int64, beyond 64 bits a double (an int option then rejects it); str
+// → text; anything else with __float__ (float, numpy floats) → double. bool is an int in Python,
+// so it is tested first.
+std::optional<OptionValue> option_value(py::handle value) {
+  static const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  if (PyBool_Check(value.ptr()) || py::isinstance(value, numpy_bool)) {
+    return PyObject_IsTrue(value.ptr()) == 1;
+  }
+  if (PyIndex_Check(value.ptr())) {  // an ndarray has __index__ even when it holds a float
+    const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (index) {
+      int overflow = 0;
+      const long long integer = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+      if (overflow == 0) return static_cast<std::int64_t>(integer);
+      return PyLong_AsDouble(index.ptr());  // ±inf beyond double's range
+    }
+    PyErr_Clear();
+  }
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::hasattr(value, "__float__")) {
+    const double real = PyFloat_AsDouble(value.ptr());
+    if (real == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+    return real;
+  }
+  return std::nullopt;
+}
+
 std::vector<NamedOption> named_options(std::string_view method, const py::dict& options) {
   std::vector<NamedOption> given;
   for (const auto& [key, value] : options) {
     const std::string name = py::str(key);
-    if (py::isinstance<py::bool_>(value)) {
-      given.push_back({name, value.cast<bool>()});
-    } else if (py::isinstance<py::int_>(value)) {
-      try {
-        given.push_back({name, value.cast<std::int64_t>()});
-      } catch (const py::cast_error&) {
-        throw py::type_error("method '" + std::string(method) + "': option '" + name +
-                             "' is an integer beyond 64 bits");
-      }
-    } else if (py::isinstance<py::float_>(value)) {
-      given.push_back({name, value.cast<double>()});
-    } else if (py::isinstance<py::str>(value)) {
-      given.push_back({name, value.cast<std::string>()});
-    } else {
+    std::optional<OptionValue> v = option_value(value);
+    if (!v) {
       throw py::type_error("method '" + std::string(method) + "': option '" + name +
                            "' must be a bool, int, float or str, got " +
                            std::string(py::str(value.get_type().attr("__name__"))));
     }
+    given.push_back({name, std::move(*v)});
   }
   return given;
 }

@@ -105,7 +105,13 @@ arcid_json_test(list_options
   ARGS list --json EXIT 0
   CHECKS circle2.6.name==lm circle2.6.options.0.name==start circle2.6.options.0.default==hyper
          circle2.6.options.0.choices.2==kasa circle2.6.options.1.name==max_iterations
-         circle2.6.options.1.type==int circle2.6.options.1.default=100 plane.1.options.1.type==bool)
+         circle2.6.options.1.type==int circle2.6.options.1.default=100 plane.1.options.1.type==bool
+         circle2.2.options.1.name==noise_sigma circle2.2.options.1.default==nan)
+# A non-finite value is echoed as text that --option reads back.
+arcid_json_test(axis_option_infinite
+  ARGS axis --method bcls --distal ${FIXTURES}/hinge_distal.csv --option tolerance=inf --json
+       EXIT 0
+  CHECKS status==ok iterations=1 options.tolerance==inf)
 # arcid axis --option: mfha's min_angle (radians) above the fixture's largest pair rotation leaves
 # no pair; options are echoed; a method without options takes none.
 arcid_json_test(axis_option_min_angle

@@ -70,6 +70,7 @@ TEST(NamedOptions, MistakesAreReportedByKind) {
   expect({{"count", std::string("many")}}, K::wrong_type,
          "option 'count' must be an integer in the range of int, got the text 'many'");
   expect({{"count", 1.5}}, K::wrong_type, "got the number 1.5");
+  expect({{"count", 2.0}}, K::wrong_type, "got the number 2.0");
   expect({{"count", std::int64_t{1} << 40}}, K::wrong_type, "got the integer 1099511627776");
   expect({{"flag", std::int64_t{1}}}, K::wrong_type, "option 'flag' must be true or false");
   expect({{"scale", true}}, K::wrong_type, "option 'scale' must be a number, got the boolean");

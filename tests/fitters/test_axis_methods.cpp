@@ -465,10 +465,25 @@ TEST(AxisOptions, ByNameListTheDefaultsAndActAsInCode) {
   const std::vector<NamedOption> one{{"max_iterations", std::int64_t{1}}};
   const ConfiguredFit<AxisFitFn> bcls = fit_with_options(*find_axis_method("bcls"), one);
   ASSERT_FALSE(bcls.error);
-  const MarkerTrajectories noisy = one_marker(noisy_arc(0.5, false, 31));  // exact: 1 step
+  // Noisy: on exact data bcls converges in one step, so a cap of 1 would not show.
+  const MarkerTrajectories noisy = one_marker(noisy_arc(0.5, false, 31));
   const AxisFit capped = bcls.fit({.distal = &noisy});
   EXPECT_EQ(capped.summary.status, FitStatus::max_iterations);
   EXPECT_EQ(capped.axis.point, fit_axis_bcls({.distal = &noisy}, {.max_iterations = 1}).axis.point);
+  const std::vector<NamedOption> loose{{"tolerance", 1e-3}};
+  const ConfiguredFit<AxisFitFn> bcls_loose = fit_with_options(*find_axis_method("bcls"), loose);
+  ASSERT_FALSE(bcls_loose.error);
+  const AxisFit loose_fit = bcls_loose.fit({.distal = &noisy});
+  EXPECT_LT(loose_fit.summary.iterations, fit_axis_bcls({.distal = &noisy}).summary.iterations);
+  EXPECT_EQ(loose_fit.axis.point,
+            fit_axis_bcls({.distal = &noisy}, {.tolerance = 1e-3}).axis.point);
+  const ConfiguredFit<AxisFitFn> geometric =
+      fit_with_options(*find_axis_method("geometric-axis"), one);
+  ASSERT_FALSE(geometric.error);
+  const AxisFit geometric_capped = geometric.fit({.distal = &noisy});
+  EXPECT_EQ(geometric_capped.summary.status, FitStatus::max_iterations);
+  EXPECT_EQ(geometric_capped.axis.point,
+            fit_axis_geometric({.distal = &noisy}, {.max_iterations = 1}).axis.point);
   const ConfiguredFit<AxisFitFn> two = fit_with_options(*find_axis_method("two-axis"), one);
   ASSERT_FALSE(two.error);
   ASSERT_EQ(two.fields.size(), 1u);

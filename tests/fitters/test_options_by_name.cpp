@@ -7,9 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "arcid/fitters/circle2/chernov_lesort.hpp"
+#include "arcid/fitters/circle2/karimaki.hpp"
 #include "arcid/fitters/circle2/landau.hpp"
 #include "arcid/fitters/circle2/lm.hpp"
+#include "arcid/fitters/circle2/riemann.hpp"
+#include "arcid/fitters/circle2/thomas.hpp"
+#include "arcid/fitters/circle2/trust_region.hpp"
+#include "arcid/fitters/circle3/constrained.hpp"
 #include "arcid/fitters/circle3/geometric3d.hpp"
+#include "arcid/fitters/plane/lm.hpp"
 #include "arcid/fitters/plane/tsvd_gn.hpp"
 #include "arcid/fitters/registry.hpp"
 #include "arcs.hpp"
@@ -159,6 +166,104 @@ TEST(OptionsByName, ASetFieldActsAsInCode) {
   ASSERT_FALSE(projected.error);
   EXPECT_EQ(projected.fit(q, svd).summary.status, FitStatus::max_iterations);
   EXPECT_EQ(projected.fit(q, svd).summary.iterations, 1);
+}
+
+// Every field of every options struct, set by name to a value other than its default, gives the
+// fit that setting it in code gives: a fields() entry wired to the wrong member (or not at all)
+// shows. The values are chosen to change each fit on these data (checked: `differs`).
+template <typename Method, typename Fit, typename Run>
+void expect_by_name_as_in_code(const Method& m, std::vector<NamedOption> given, const Fit& in_code,
+                               Run run) {
+  const auto c = fit_with_options(m, given);
+  ASSERT_FALSE(c.error) << m.name << ": " << c.error->message;
+  const std::string what = std::string(m.name) + " " + given.front().name;
+  expect_same(run(c.fit), in_code, what);
+  const auto plain = run(m.fit);
+  const bool differs = plain.summary.iterations != in_code.summary.iterations ||
+                       plain.summary.final_cost != in_code.summary.final_cost;
+  EXPECT_TRUE(differs) << what << " does not change the fit: the test would not see a mis-wiring";
+}
+
+TEST(OptionsByName, EveryFieldReachesItsMember) {
+  const Eigen::Matrix2Xd p = arc();
+  const auto c2 = [&](std::string_view name) { return *find_circle2_method(name); };
+  const auto on2 = [&](const Circle2FitFn& fit) { return fit(p); };
+  using S = Circle2Start;
+  using Strategy = Circle2TrustRegionOptions::Strategy;
+  const auto text = [](const char* s) { return OptionValue(std::string(s)); };
+  expect_by_name_as_in_code(c2("lm"), {{"start", text("taubin")}},
+                            fit_circle_lm(p, {.start = S::taubin}), on2);
+  expect_by_name_as_in_code(c2("lm"), {{"max_iterations", std::int64_t{2}}},
+                            fit_circle_lm(p, {.max_iterations = 2}), on2);
+  expect_by_name_as_in_code(c2("lm"), {{"gradient_tolerance", 1e-3}},
+                            fit_circle_lm(p, {.gradient_tolerance = 1e-3}), on2);
+  expect_by_name_as_in_code(c2("lm"), {{"initial_lambda", 10.0}},
+                            fit_circle_lm(p, {.initial_lambda = 10.0}), on2);
+  expect_by_name_as_in_code(c2("chernov-lesort"), {{"start", text("kasa")}},
+                            fit_circle_chernov_lesort(p, {.start = S::kasa}), on2);
+  expect_by_name_as_in_code(c2("chernov-lesort"), {{"max_iterations", std::int64_t{2}}},
+                            fit_circle_chernov_lesort(p, {.max_iterations = 2}), on2);
+  expect_by_name_as_in_code(c2("chernov-lesort"), {{"gradient_tolerance", 1e-3}},
+                            fit_circle_chernov_lesort(p, {.gradient_tolerance = 1e-3}), on2);
+  expect_by_name_as_in_code(c2("chernov-lesort"), {{"initial_lambda", 10.0}},
+                            fit_circle_chernov_lesort(p, {.initial_lambda = 10.0}), on2);
+  expect_by_name_as_in_code(c2("trust-region"), {{"start", text("kasa")}},
+                            fit_circle_trust_region(p, {.start = S::kasa}), on2);
+  expect_by_name_as_in_code(c2("trust-region"), {{"strategy", text("dogleg")}},
+                            fit_circle_trust_region(p, {.strategy = Strategy::dogleg}), on2);
+  expect_by_name_as_in_code(c2("trust-region"), {{"max_iterations", std::int64_t{1}}},
+                            fit_circle_trust_region(p, {.max_iterations = 1}), on2);
+  expect_by_name_as_in_code(c2("trust-region"), {{"gradient_tolerance", 1e-3}},
+                            fit_circle_trust_region(p, {.gradient_tolerance = 1e-3}), on2);
+  expect_by_name_as_in_code(c2("landau"), {{"start", text("kasa")}},
+                            fit_circle_landau(p, {.start = S::kasa}), on2);
+  expect_by_name_as_in_code(c2("landau"), {{"max_iterations", std::int64_t{5}}},
+                            fit_circle_landau(p, {.max_iterations = 5}), on2);
+  expect_by_name_as_in_code(c2("landau"), {{"gradient_tolerance", 1e-6}},
+                            fit_circle_landau(p, {.gradient_tolerance = 1e-6}), on2);
+  expect_by_name_as_in_code(c2("landau"), {{"accelerated", true}},
+                            fit_circle_landau(p, {.accelerated = true}), on2);
+  expect_by_name_as_in_code(c2("karimaki"), {{"correction", false}},
+                            fit_circle_karimaki(p, {.correction = false}), on2);
+  expect_by_name_as_in_code(c2("riemann"), {{"weighted", true}},
+                            fit_circle_riemann(p, {.weighted = true}), on2);
+  expect_by_name_as_in_code(c2("riemann"), {{"mean_square_radius", 4.0}},
+                            fit_circle_riemann(p, {.mean_square_radius = 4.0}), on2);
+  // Thomas–Chan's raw sums differ from the centred ones by rounding only, far from the origin.
+  const Eigen::Matrix2Xd far = (p.array() + 1e4).matrix();
+  expect_by_name_as_in_code(c2("thomas"), {{"raw_power_sums", true}},
+                            fit_circle_thomas(far, {.raw_power_sums = true}),
+                            [&](const Circle2FitFn& fit) { return fit(far); });
+  // karimaki's noise_sigma sets only the covariance, which Circle2Fit does not carry: its
+  // wiring is checked through the parameters.
+  const std::vector<NamedOption> sigma{{"noise_sigma", 0.25}};
+  const auto karimaki = fit_with_options(c2("karimaki"), sigma);
+  ASSERT_FALSE(karimaki.error);
+  EXPECT_EQ(karimaki.fields[1].name, "noise_sigma");
+  EXPECT_EQ(karimaki.fields[1].value, OptionValue(0.25));
+
+  const Eigen::Matrix3Xd q = arc3();
+  const auto on3 = [&](const PlaneFitFn& fit) { return fit(q); };
+  const PlaneMethod& plane_lm = *find_plane_method("lm");
+  const PlaneMethod& tsvd = *find_plane_method("tsvd-gn");
+  expect_by_name_as_in_code(plane_lm, {{"max_iterations", std::int64_t{1}}},
+                            fit_plane_lm(q, {.max_iterations = 1}), on3);
+  expect_by_name_as_in_code(plane_lm, {{"column_scaling", false}},
+                            fit_plane_lm(q, {.column_scaling = false}), on3);
+  expect_by_name_as_in_code(tsvd, {{"max_iterations", std::int64_t{1}}},
+                            fit_plane_tsvd_gn(q, {.max_iterations = 1}), on3);
+  expect_by_name_as_in_code(tsvd, {{"column_scaling", false}},
+                            fit_plane_tsvd_gn(q, {.column_scaling = false}), on3);
+  expect_by_name_as_in_code(tsvd, {{"relative_threshold", 0.5}},
+                            fit_plane_tsvd_gn(q, {.relative_threshold = 0.5}), on3);
+  const PlaneFitFn svd = find_plane_method("svd")->fit;
+  const auto on3c = [&](const Circle3FitFn& fit) { return fit(q, svd); };
+  expect_by_name_as_in_code(*find_circle3_method("constrained"),
+                            {{"max_iterations", std::int64_t{1}}},
+                            fit_circle3_constrained(q, {.max_iterations = 1}), on3c);
+  expect_by_name_as_in_code(*find_circle3_method("geometric3d"),
+                            {{"max_iterations", std::int64_t{1}}},
+                            fit_circle3_geometric3d(q, {.max_iterations = 1}), on3c);
 }
 
 TEST(OptionsByName, ErrorsNameTheMethod) {

@@ -54,13 +54,13 @@ def test_circle3_and_plane_options_by_name():
     capped = arcid.fit_circle3(noisy, "geometric3d", circle_options={"max_iterations": 1})
     assert capped.status == "max_iterations" and capped.iterations == 1
     # projected:<m> takes m's options; the plane fit its own.
-    fit = arcid.fit_circle3(noisy, "projected:lm", "tsvd-gn",
-                            circle_options={"start": "kasa"},
-                            plane_options={"relative_threshold": 1e-6})
-    assert fit.ok, fit.message
-    plain = arcid.fit_circle3(noisy, "projected:lm", "tsvd-gn")
-    assert np.allclose(fit.center, plain.center, rtol=0, atol=1e-9)
-    assert arcid.fit_plane(noisy, "lm", max_iterations=1).status == "max_iterations"
+    fit = arcid.fit_circle3(noisy, "projected:lm", "lm", circle_options={"max_iterations": 1},
+                            plane_options={"max_iterations": 1})
+    assert fit.status == "max_iterations" and fit.iterations == 1
+    exact_plane = arcid.fit_plane(noisy, "lm")
+    capped_plane = arcid.fit_plane(noisy, "lm", max_iterations=1)
+    assert capped_plane.status == "max_iterations"
+    assert fit.plane.normal.tolist() == capped_plane.normal.tolist() != exact_plane.normal.tolist()
     with pytest.raises(TypeError, match="method 'svd': no option 'column_scaling'"):
         arcid.fit_circle3(noisy, plane_options={"column_scaling": False})
     with pytest.raises(ValueError, match="method 'projected:lm': option 'start' must be one of"):

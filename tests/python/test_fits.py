@@ -104,6 +104,16 @@ def test_methods_list_their_options_with_the_values_they_run_with():
         assert same.radius == plain.radius and same.iterations == plain.iterations, m.name
 
 
+def test_numpy_scalars_are_options_like_python_numbers():
+    plain = arcid.fit_circle(GGS_POINTS, "lm", max_iterations=3, initial_lambda=0.5)
+    for cap, lam in [(np.int64(3), np.float64(0.5)), (np.int32(3), np.float32(0.5)),
+                     (np.uint8(3), np.array(0.5))]:
+        fit = arcid.fit_circle(GGS_POINTS, "lm", max_iterations=cap, initial_lambda=lam)
+        assert fit.center.tolist() == plain.center.tolist() and fit.iterations == plain.iterations
+    assert arcid.fit_circle(GGS_POINTS, "riemann", weighted=np.bool_(True)).radius == \
+        arcid.fit_circle(GGS_POINTS, "riemann", weighted=True).radius
+
+
 def test_option_errors_name_the_method():
     with pytest.raises(TypeError, match=r"method 'lm': no option 'max_iter' \(its options: start"):
         arcid.fit_circle(GGS_POINTS, "lm", max_iter=3)
@@ -111,8 +121,13 @@ def test_option_errors_name_the_method():
         arcid.fit_circle(GGS_POINTS, "lm", start=["kasa"])
     with pytest.raises(TypeError, match="option 'accelerated' must be true or false"):
         arcid.fit_circle(GGS_POINTS, "landau", accelerated=1)
+    with pytest.raises(TypeError, match=r"must be an integer in the range of int, got the number 2\.0"):
+        arcid.fit_circle(GGS_POINTS, "lm", max_iterations=2.0)
+    with pytest.raises(TypeError, match="must be an integer in the range of int, got the number 1e"):
+        arcid.fit_circle(GGS_POINTS, "lm", max_iterations=10**30)
     # An int is accepted for a real option, and out-of-range values are the fit's to report.
     assert arcid.fit_circle(GGS_POINTS, "lm", initial_lambda=1).ok
+    assert arcid.fit_circle(GGS_POINTS, "lm", initial_lambda=10**30).ok
     assert arcid.fit_circle(GGS_POINTS, "lm", max_iterations=0).status == "invalid_options"
 
 

@@ -1,6 +1,7 @@
 // The joint-axis family of the registry (axis_method.hpp).
 #include <algorithm>
 
+#include "../options_of.hpp"
 #include "arcid/fitters/axis/arc.hpp"
 #include "arcid/fitters/axis/att.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
@@ -14,22 +15,17 @@
 namespace arcid {
 namespace {
 
-// Adapts fit_axis_<name>(input[, options = {}]) to the registry's AxisFitFn.
+// An entry for fit_axis_<name>(input, options): its fit and its with_options both from the
+// default options, so they cannot disagree.
 template <auto Fit>
-AxisFit with_defaults(const AxisInput& input) {
-  if constexpr (requires { Fit(input, {}); }) {
-    return Fit(input, {});
-  } else {
-    return Fit(input);
-  }
-}
-
-// The with_options of fit_axis_<name>(input, options): the same defaults as with_defaults.
-template <auto Fit, typename Options>
-WithOptionsFn<AxisFitFn> by_name() {
-  return options_by_name<AxisFitFn>(Options{}, [](const Options& o) -> AxisFitFn {
+AxisMethod with_options_entry(AxisMethod entry) {
+  using Options = detail::OptionsOf<Fit>;
+  const auto bind = [](const Options& o) -> AxisFitFn {
     return [o](const AxisInput& input) { return Fit(input, o); };
-  });
+  };
+  entry.fit = bind(Options{});
+  entry.with_options = options_by_name<AxisFitFn>(Options{}, bind);
+  return entry;
 }
 
 }  // namespace
@@ -45,31 +41,30 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
   using F = MethodFamily;
   std::vector<AxisMethod> methods{
       {"gl", F::algebraic, 1, false, 1, "Gamage & Lasenby 2002, J Biomech 35:87, eqs. 5-8 (hinge)",
-       &with_defaults<fit_axis_gl>},
-      {"bcls", F::iterative, 1, false, 1,
-       "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)",
-       &with_defaults<fit_axis_bcls>, by_name<fit_axis_bcls, AxisBclsOptions>()},
-      {"geometric-axis", F::geometric, 1, false, 1,
-       "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)",
-       &with_defaults<fit_axis_geometric>, by_name<fit_axis_geometric, AxisGeometricOptions>()},
+       &fit_axis_gl},
+      with_options_entry<fit_axis_bcls>(
+          {"bcls", F::iterative, 1, false, 1,
+           "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)"}),
+      with_options_entry<fit_axis_geometric>(
+          {"geometric-axis", F::geometric, 1, false, 1,
+           "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)"}),
       {"sara", F::algebraic, 3, true, 1, "Ehrig et al. 2007, J Biomech 40:2150, eq. 2 (SARA)",
-       &with_defaults<fit_axis_sara>},
+       &fit_axis_sara},
       {"att", F::algebraic, 3, true, 1,
-       "Ehrig et al. 2007, J Biomech 40:2150 (axis transformation technique)",
-       &with_defaults<fit_axis_att>},
-      {"mfha", F::algebraic, 3, true, 1,
-       "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))",
-       &with_defaults<fit_axis_mfha>, by_name<fit_axis_mfha, AxisMfhaOptions>()},
-      {"two-axis", F::geometric, 3, true, 2,
-       "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)",
-       &with_defaults<fit_axis_two_axis>, by_name<fit_axis_two_axis, AxisTwoAxisOptions>()},
+       "Ehrig et al. 2007, J Biomech 40:2150 (axis transformation technique)", &fit_axis_att},
+      with_options_entry<fit_axis_mfha>(
+          {"mfha", F::algebraic, 3, true, 1,
+           "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))"}),
+      with_options_entry<fit_axis_two_axis>(
+          {"two-axis", F::geometric, 3, true, 2,
+           "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)"}),
   };
   for (const auto& p : planes) {
     for (const auto& c : circle3) {
       methods.push_back({"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
                          "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
-                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); },
-                         nullptr, &p, &c});
+                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); }, &p,
+                         &c});
     }
   }
   return methods;

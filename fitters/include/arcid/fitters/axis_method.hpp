@@ -87,10 +87,11 @@ struct AxisMethod {
   bool pose_based;        // needs distal poses (drops frames with a missing distal marker)
   int axes;               // 1, or 2 (two-axis)
   std::string reference;  // paper and equation
-  AxisFitFn fit;
-  WithOptionsFn<AxisFitFn> with_options = nullptr;  // registry.hpp; none for gl, sara, att, arc:...
-  const PlaneMethod* plane = nullptr;               // arc:... only
-  const Circle3Method* circle = nullptr;            // arc:... only
+  AxisFitFn fit = nullptr;
+  const PlaneMethod* plane = nullptr;     // arc:... only
+  const Circle3Method* circle = nullptr;  // arc:... only
+  // registry.hpp; empty for gl, sara, att and arc:..., which take no options by name
+  WithOptionsFn<AxisFitFn> with_options = nullptr;
 };
 
 // gl, bcls, geometric-axis, sara, att, mfha, two-axis, then arc:<p>+<c> for every plane method p

@@ -45,7 +45,8 @@ struct ConfiguredFit {
 };
 
 // A descriptor's `with_options`: its method with these options set on top of the entry's own
-// (a variant's start from the variant's). Empty for a method that takes no options by name.
+// (a variant's start from the variant's). A built-in method without settable fields has one that
+// lists none; a project's descriptor may leave it empty, and then takes no options by name.
 template <typename FitFn>
 using WithOptionsFn = std::function<ConfiguredFit<FitFn>(std::span<const NamedOption> given)>;
 
@@ -119,9 +120,9 @@ std::span<const Circle3Method> circle3_methods();
 const Circle3Method* find_circle3_method(
     std::string_view name, std::span<const Circle3Method> methods = circle3_methods());
 
-// The method with options given by name: its own fit when `given` is empty, else its
-// with_options (an error for a method that has none). Errors name the method: "method 'lm': no
-// option 'max_iter' (its options: ...)".
+// The method with options given by name: its own `fit` when `given` is empty (with the fields
+// its with_options lists), else its with_options' fit (an error for a method that has none).
+// Errors name the method: "method 'lm': no option 'max_iter' (its options: ...)".
 ConfiguredFit<Circle2FitFn> fit_with_options(const Circle2Method& method,
                                              std::span<const NamedOption> given);
 ConfiguredFit<PlaneFitFn> fit_with_options(const PlaneMethod& method,
@@ -131,15 +132,15 @@ ConfiguredFit<Circle3FitFn> fit_with_options(const Circle3Method& method,
 
 namespace detail {
 
-// `method`'s with_options; for a descriptor without one, its fit when no option is given.
+// fit_with_options without the method's name in an error.
 template <typename Method>
 ConfiguredFit<decltype(Method::fit)> configured(const Method& method,
                                                 std::span<const NamedOption> given) {
-  if (method.with_options) return method.with_options(given);
   ConfiguredFit<decltype(Method::fit)> out;
+  if (method.with_options) out = method.with_options(given);
   if (given.empty()) {
-    out.fit = method.fit;
-  } else {
+    out.fit = method.fit;  // the descriptor's own, even if it differs from with_options' base
+  } else if (!method.with_options) {
     out.error = unknown_option(given.front(), {});
   }
   return out;
