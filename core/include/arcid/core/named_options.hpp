@@ -71,7 +71,7 @@ std::string option_value_text(const OptionValue& value);
 
 namespace detail {
 
-std::string describe_given(const OptionValue& value);  // "text 'many'", "the integer 3", ...
+std::string describe_given(const OptionValue& value);  // "the text 'many'", "the integer 3", ...
 
 template <typename T>
 inline constexpr bool kPlainOption =

@@ -31,6 +31,11 @@ using OptionsError = std::optional<std::string_view>;
 
 // The checks the fitters' options share. NaN fails both (every comparison with NaN is false).
 inline bool valid_iteration_cap(int max_iterations) { return max_iterations >= 1; }
+// The validate() of an iteration cap, the one check many options structs make.
+inline OptionsError check_iteration_cap(int max_iterations) {
+  if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+  return std::nullopt;
+}
 inline bool finite_nonnegative(double x) {
   return x >= 0.0 && x <= std::numeric_limits<double>::max();
 }

@@ -13,7 +13,7 @@ struct AxisBclsOptions {
   // max_iterations ≥ 1; tolerance ≥ 0 and not NaN (0: stop only on a zero step; +∞: one
   // compensation step).
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    if (const OptionsError bad = check_iteration_cap(max_iterations)) return bad;
     if (!(tolerance >= 0.0)) return "tolerance must be non-negative, not NaN";
     return std::nullopt;
   }

@@ -6,10 +6,7 @@ namespace arcid {
 struct AxisGeometricOptions {
   int max_iterations = 2000;  // Ceres iterations; status max_iterations when hit
   // max_iterations ≥ 1.
-  [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    return std::nullopt;
-  }
+  [[nodiscard]] OptionsError validate() const { return check_iteration_cap(max_iterations); }
 
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>

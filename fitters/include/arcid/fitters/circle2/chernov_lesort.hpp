@@ -29,9 +29,7 @@ struct Circle2ChernovLesortOptions {
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>
   void fields(Visit&& visit) {
-    visit("start", start, kCircle2StartNames);
-    visit("max_iterations", max_iterations);
-    visit("gradient_tolerance", gradient_tolerance);
+    start_and_stopping_fields(*this, visit);
     visit("initial_lambda", initial_lambda);
   }
 };
@@ -52,6 +50,7 @@ struct Circle2ChernovLesortOptions {
 // symmetric data hold the iterates on: docs/methods.md §2.12), it is restarted once from that line
 // (A = 0). A result at or beyond a line (|A| → 0, or F not below the line's) is degenerate_input,
 // never ok. Needs 3 points.
-Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortOptions& options = {});
+Circle2Fit fit_circle_chernov_lesort(Points2 points,
+                                     const Circle2ChernovLesortOptions& options = {});
 
 }  // namespace arcid

@@ -26,9 +26,7 @@ struct Circle2LandauOptions {
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>
   void fields(Visit&& visit) {
-    visit("start", start, kCircle2StartNames);
-    visit("max_iterations", max_iterations);
-    visit("gradient_tolerance", gradient_tolerance);
+    start_and_stopping_fields(*this, visit);
     visit("accelerated", accelerated);
   }
 };

@@ -27,9 +27,7 @@ struct Circle2LmOptions {
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>
   void fields(Visit&& visit) {
-    visit("start", start, kCircle2StartNames);
-    visit("max_iterations", max_iterations);
-    visit("gradient_tolerance", gradient_tolerance);
+    start_and_stopping_fields(*this, visit);
     visit("initial_lambda", initial_lambda);
   }
 };
@@ -38,9 +36,9 @@ struct Circle2LmOptions {
 // F = Σ(r_i − R)², r_i = ‖p_i − (a, b)‖ (N. Chernov, C. Lesort, "Least squares fitting of
 // circles", J. Math. Imaging Vision 23 (2005) 239–252, §3; docs/methods.md §2.6), with the moment
 // form of JᵀJ, so each iteration is one pass over the points. Steps with R ≤ 0 or no decrease of F
-// are rejected. Stops on the gradient (Circle2LmOptions::gradient_tolerance), never on the step size. A
-// circle that runs away beyond detail::kMaxNormalizedRadius (a nearly straight sample, or a start
-// on the wrong side of one) is degenerate_input, never ok. Needs 3 points.
+// are rejected. Stops on the gradient (Circle2LmOptions::gradient_tolerance), never on the step
+// size. A circle that runs away beyond detail::kMaxNormalizedRadius (a nearly straight sample, or a
+// start on the wrong side of one) is degenerate_input, never ok. Needs 3 points.
 Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options = {});
 
 }  // namespace arcid

@@ -27,10 +27,8 @@ struct Circle2TrustRegionOptions {
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>
   void fields(Visit&& visit) {
-    visit("start", start, kCircle2StartNames);
+    start_and_stopping_fields(*this, visit);
     visit("strategy", strategy, kStrategyNames);
-    visit("max_iterations", max_iterations);
-    visit("gradient_tolerance", gradient_tolerance);
   }
 };
 

@@ -6,11 +6,8 @@ namespace arcid {
 struct Circle3Geometric3dOptions {
   PlaneFitFn plane_fit = nullptr;  // plane of the starting fit; nullptr: fit_plane_svd
   Circle2FitFn start = nullptr;    // 2D fit of the starting projected fit; nullptr: hyper
-  int max_iterations = 2000;  // Newton iterations (5–7 on a 60° arc; hundreds on flat ones)
-  [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    return std::nullopt;
-  }
+  int max_iterations = 2000;       // Newton iterations (5–7 on a 60° arc; hundreds on flat ones)
+  [[nodiscard]] OptionsError validate() const { return check_iteration_cap(max_iterations); }
 
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>

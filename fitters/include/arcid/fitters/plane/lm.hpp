@@ -8,10 +8,7 @@ struct PlaneLmOptions {
   // Column scaling of eq. 8 (h_i = 1/‖J_i‖). It changes the conditioning of each step, not the
   // minimiser: both settings converge to the same plane (tested).
   bool column_scaling = true;
-  [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
-    return std::nullopt;
-  }
+  [[nodiscard]] OptionsError validate() const { return check_iteration_cap(max_iterations); }
 
   // The fields settable by name (core/named_options.hpp).
   template <typename Visit>

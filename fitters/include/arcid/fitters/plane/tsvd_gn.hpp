@@ -13,7 +13,7 @@ struct PlaneTsvdGnOptions {
   // ~1e-2·σ₁, far above.
   double relative_threshold = 1e-8;
   [[nodiscard]] OptionsError validate() const {
-    if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+    if (const OptionsError bad = check_iteration_cap(max_iterations)) return bad;
     if (!(relative_threshold >= 0.0 && relative_threshold < 1.0)) {
       return "relative_threshold must be in [0, 1)";
     }
