@@ -7,12 +7,14 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # name, libraries, inputs per CTest run. The budgets keep each run under a minute under ASan on
-# 2 cores: the CSV reader takes microseconds per input; the fitter targets ~0.1 s, dominated by
-# inputs on which landau (and projected:landau) runs to its 200 000-pass cap.
+# 2 cores: the CSV reader and the options parser take microseconds per input (300 000 options
+# inputs take 10 s); the fitter targets ~0.1 s, dominated by inputs on which landau (and
+# projected:landau) runs to its 200 000-pass cap.
 set(ARCID_FUZZ_TARGETS
   "csv|arcid::core|20000"
   "circle2|arcid::fitters|300"
-  "fit3d|arcid::fitters|300")
+  "fit3d|arcid::fitters|300"
+  "options|arcid::fitters|300000")
 foreach(entry IN LISTS ARCID_FUZZ_TARGETS)
   string(REPLACE "|" ";" fields "${entry}")
   list(GET fields 0 name)
