@@ -40,6 +40,26 @@ inline FitSummary runaway_to_line(int iterations) {
                      iterations);
 }
 
+// Why a damped geometric iteration stopped (lm, chernov-lesort, geometric3d).
+enum class IterationStop {
+  gradient,    // the shared gradient rule holds
+  no_descent,  // no step decreases F in floating point: a minimum to working precision
+  cap,         // max_iterations reached: the last iterate, status max_iterations
+};
+
+// The summary of a fit that stopped so, in the same words for every fit.
+inline FitSummary stop_summary(IterationStop stop, int iterations, double cost) {
+  switch (stop) {
+    case IterationStop::gradient:
+      return fit_success("converged (gradient)", iterations, cost);
+    case IterationStop::no_descent:
+      return fit_success("converged (no step decreases F in floating point)", iterations, cost);
+    case IterationStop::cap:
+      break;
+  }
+  return fit_success("iteration limit reached", iterations, cost, FitStatus::max_iterations);
+}
+
 // A Levenberg–Marquardt λ schedule: after a rejected step λ ×10, after an accepted one λ ×`shrink`
 // (kept at least `min_lambda`, so a long run of accepted steps cannot underflow λ to 0, where ×10
 // would never grow it); no step is tried beyond `max_lambda`.

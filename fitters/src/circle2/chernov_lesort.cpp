@@ -80,12 +80,13 @@ DistancePass distance_pass(Points2 points, const Normalization2& normalization,
   return pass;
 }
 
-enum class Stop { gradient, no_descent, iteration_cap };
+using detail::IterationStop;
 
 // Levenberg–Marquardt on (A, D, ϑ) from q until the shared gradient rule holds, no step lowers F,
 // or `iterations` reaches the cap. Updates q, pass and iterations in place.
-Stop descend(Points2 p, const Normalization2& norm, const Circle2ChernovLesortOptions& options,
-             AlgebraicCircle& q, DistancePass& pass, int& iterations) {
+IterationStop descend(Points2 p, const Normalization2& norm,
+                      const Circle2ChernovLesortOptions& options, AlgebraicCircle& q,
+                      DistancePass& pass, int& iterations) {
   // The shared stopping rule is stated in (a, b, R); at A → 0 that circle is not finite, and
   // the iteration continues (it cannot stop at a line unless no step decreases F).
   const auto converged = [&] {
@@ -116,11 +117,11 @@ Stop descend(Points2 p, const Normalization2& norm, const Circle2ChernovLesortOp
     return verdict;
   };
   while (!converged()) {
-    if (iterations >= options.max_iterations) return Stop::iteration_cap;
+    if (iterations >= options.max_iterations) return IterationStop::cap;
     ++iterations;
-    if (!damping.iterate(trial_step)) return Stop::no_descent;
+    if (!damping.iterate(trial_step)) return IterationStop::no_descent;
   }
-  return Stop::gradient;
+  return IterationStop::gradient;
 }
 
 }  // namespace
@@ -132,7 +133,7 @@ Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortO
     AlgebraicCircle q = from_circle(fit.circle);
     DistancePass pass = distance_pass(p, norm, q);
     int iterations = 0;
-    Stop stop = descend(p, norm, options, q, pass, iterations);
+    IterationStop stop = descend(p, norm, options, q, pass, iterations);
     // A descent can end at a stationary point that fits worse than the best straight line: a
     // local minimum, or (symmetric data from a symmetric start, e.g. the W example from Kåsa's
     // small circle) a saddle the iterates cannot leave because the symmetry holds them on it.
@@ -140,7 +141,7 @@ Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortO
     // start like any other: from it the first steps bend towards whichever side fits better,
     // and the descent ends at a circle better than every line or at the line itself.
     const detail::TlsLine line = detail::best_line(p, norm);
-    if (stop != Stop::iteration_cap && !(pass.cost < line.cost)) {
+    if (stop != IterationStop::cap && !(pass.cost < line.cost)) {
       AlgebraicCircle from_line{0.0, 0.0, std::atan2(line.normal.y(), line.normal.x())};
       DistancePass line_pass = distance_pass(p, norm, from_line);
       stop = descend(p, norm, options, from_line, line_pass, iterations);
@@ -157,19 +158,7 @@ Circle2Fit fit_circle_chernov_lesort(Points2 points, const Circle2ChernovLesortO
       return fit;
     }
     fit.circle = {abR.head<2>(), abR[2]};
-    switch (stop) {
-      case Stop::gradient:
-        fit.summary = fit_success("converged (gradient)", iterations, pass.cost);
-        break;
-      case Stop::no_descent:
-        fit.summary =
-            fit_success("converged (no step decreases F in floating point)", iterations, pass.cost);
-        break;
-      case Stop::iteration_cap:
-        fit.summary =
-            fit_success("iteration cap reached", iterations, pass.cost, FitStatus::max_iterations);
-        break;
-    }
+    fit.summary = detail::stop_summary(stop, iterations, pass.cost);
     return fit;
   });
 }

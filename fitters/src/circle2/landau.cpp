@@ -102,7 +102,7 @@ Circle2Fit fit_circle_landau(Points2 points, const Circle2LandauOptions& options
     }
     fit.circle = {x.center, x.radius};
     fit.summary = converged(x) ? fit_success("converged (gradient)", iterations(), x.cost)
-                               : fit_success("iteration cap reached", iterations(), x.cost,
+                               : fit_success("iteration limit reached", iterations(), x.cost,
                                              FitStatus::max_iterations);
     return fit;
   });

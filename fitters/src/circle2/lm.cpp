@@ -19,13 +19,13 @@ Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options) {
     const double n = static_cast<double>(p.cols());
     detail::LmDamping damping(options.initial_lambda);
     int iterations = 0;
-    const auto result = [&](std::string_view message, FitStatus status) {
+    const auto result = [&](detail::IterationStop stop) {
       if (detail::no_better_than_line(p, norm, pass.cost)) {
         fit.summary = detail::runaway_to_line(iterations);
         return fit;
       }
       fit.circle = {theta.head<2>(), theta[2]};
-      fit.summary = fit_success(message, iterations, pass.cost, status);
+      fit.summary = detail::stop_summary(stop, iterations, pass.cost);
       return fit;
     };
     using Trial = detail::LmDamping::Trial;
@@ -48,18 +48,18 @@ Circle2Fit fit_circle_lm(Points2 points, const Circle2LmOptions& options) {
     };
     while (!detail::gradient_converged(pass.jtg, theta[2], options.gradient_tolerance)) {
       if (iterations == options.max_iterations) {
-        return result("iteration cap reached", FitStatus::max_iterations);
+        return result(detail::IterationStop::cap);
       }
       ++iterations;
       if (!damping.iterate(trial_step)) {
-        return result("converged (no step decreases F in floating point)", FitStatus::ok);
+        return result(detail::IterationStop::no_descent);
       }
       if (detail::runaway_circle(theta)) {
         fit.summary = detail::runaway_to_line(iterations);
         return fit;
       }
     }
-    return result("converged (gradient)", FitStatus::ok);
+    return result(detail::IterationStop::gradient);
   });
 }
 

@@ -108,8 +108,8 @@ Circle2Fit fit_circle_trust_region(Points2 points, const Circle2TrustRegionOptio
     }
     fit.circle = {abR.head<2>(), abR[2]};
     if (summary.termination_type == ceres::NO_CONVERGENCE) {
-      fit.summary =
-          fit_success("Ceres: iteration cap reached", iterations, cost, FitStatus::max_iterations);
+      fit.summary = fit_success("Ceres: iteration limit reached", iterations, cost,
+                                FitStatus::max_iterations);
     } else {
       // Even with the function tolerance at its minimum, 0, Ceres stops when a trial step leaves
       // the cost exactly unchanged. F = Σ(r_i − R)² cannot resolve parameter changes below

@@ -162,29 +162,29 @@ constexpr double kGradientTolerance = 1e-12;
 // in 2D.
 constexpr double kInitialLambda = 0.01;
 
-enum class Outcome { gradient, no_descent, cap, runaway, non_finite };
-
 struct Solution {
   Circle3State state;
   double cost = 0;
   int iterations = 0;
-  Outcome outcome = Outcome::cap;
+  detail::IterationStop stop = detail::IterationStop::cap;
+  bool runaway = false;     // the circle left the data's neighbourhood: line-like
+  bool non_finite = false;  // the cost at the start is not finite: no iteration
 };
 
 // Damped Newton on (c, n, R) from `start`, with Marquardt's damping of the full Hessian H: each
 // trial is one pass (its pass is the next iteration's if accepted). The system is solved scaled,
 // (DHD + λI) D⁻¹δ = −Dg with D = diag(JᵀJ)^−½, which makes λ independent of the parameters'
-// units (the turns' column grows like R). Normal equations, not QR: the step's accuracy only sets the speed of
-// convergence; the minimum is fixed by the gradient test, whose sums are formed from the
-// residuals directly.
+// units (the turns' column grows like R). Normal equations, not QR: the step's accuracy only sets
+// the speed of convergence; the minimum is fixed by the gradient test, whose sums are formed from
+// the residuals directly.
 Solution solve_damped_newton(Points3 points, const Normalization3& norm, const Circle3State& start,
-                  int max_iterations) {
+                             int max_iterations) {
   Solution sol;
   sol.state = start;
   Circle3Pass pass = circle3_pass(points, norm, start);
   if (!std::isfinite(pass.cost) || !pass.jtr.allFinite()) {
     sol.cost = pass.cost;
-    sol.outcome = Outcome::non_finite;
+    sol.non_finite = true;
     return sol;
   }
   const auto n = static_cast<double>(points.cols());
@@ -210,22 +210,23 @@ Solution solve_damped_newton(Points3 points, const Normalization3& norm, const C
     }
     return verdict;
   };
-  const auto finish = [&](Outcome outcome) {
+  const auto finish = [&](detail::IterationStop stop) {
     sol.cost = pass.cost;
-    sol.outcome = outcome;
+    sol.stop = stop;
     return sol;
   };
   while (
       !(gradient_size(pass.jtr, sol.state.r) <= kGradientTolerance * std::max(1.0, sol.state.r))) {
-    if (sol.iterations == max_iterations) return finish(Outcome::cap);
+    if (sol.iterations == max_iterations) return finish(detail::IterationStop::cap);
     ++sol.iterations;
-    if (!damping.iterate(trial_step)) return finish(Outcome::no_descent);
+    if (!damping.iterate(trial_step)) return finish(detail::IterationStop::no_descent);
     if (!(sol.state.r <= detail::kMaxNormalizedRadius3 &&
           sol.state.c.norm() <= 2.0 * detail::kMaxNormalizedRadius3)) {
-      return finish(Outcome::runaway);
+      sol.runaway = true;
+      return finish(detail::IterationStop::cap);
     }
   }
-  return finish(Outcome::gradient);
+  return finish(detail::IterationStop::gradient);
 }
 
 // Σ dist² of the normalized points (centroid 0) to their best straight line in space: the
@@ -261,7 +262,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
       fit.summary = start;
       return fit;
     }
-    if (best.outcome == Outcome::non_finite) {
+    if (best.non_finite) {
       fit.summary = fit_failure(FitStatus::numerical_failure,
                                 "the cost at the start circle is not finite", best.iterations);
       return fit;
@@ -277,9 +278,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
                                 "no eigen-decomposition of the points' scatter", best.iterations);
       return fit;
     }
-    const auto line_like = [&](const Solution& s) {
-      return s.outcome == Outcome::runaway || !(s.cost < line_cost);
-    };
+    const auto line_like = [&](const Solution& s) { return s.runaway || !(s.cost < line_cost); };
     int iterations = best.iterations;
     if (line_like(best)) {
       Solution retry;
@@ -298,20 +297,7 @@ Circle3Fit fit_circle3_geometric3d(Points3 points, const Circle3Geometric3dOptio
     fit.circle.center = center;
     fit.circle.normal = fit.plane.normal;
     fit.circle.radius = best.state.r * norm.scale;
-    switch (best.outcome) {
-      case Outcome::gradient:
-        fit.summary = fit_success("converged (gradient)", iterations, best.cost);
-        break;
-      case Outcome::no_descent:
-        fit.summary =
-            fit_success("converged (no step decreases F in floating point)", iterations, best.cost);
-        break;
-      case Outcome::cap:
-      case Outcome::runaway:     // not reached: a runaway is line-like
-      case Outcome::non_finite:  // not reached: returned above, or line-like (NaN cost)
-        fit.summary = fit_success("iteration limit reached", iterations, best.cost,
-                                  FitStatus::max_iterations);
-    }
+    fit.summary = detail::stop_summary(best.stop, iterations, best.cost);
     return fit;
   });
 }
