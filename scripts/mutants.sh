@@ -84,6 +84,7 @@ named-options-real-takes-int	core/include/arcid/core/named_options.hpp	test_core
 registry-variant-options-base	fitters/src/registry.cpp	test_fitters_options	^OptionsByName\.	.with_options = options_by_name<Circle2FitFn>(options, bind)};	.with_options = options_by_name<Circle2FitFn>(OptionsOf<Fit>{}, bind)};
 registry-projected-options-dropped	fitters/src/registry.cpp	test_fitters_options	^OptionsByName\.	in.error ? nullptr : projected(std::move(in.fit)),	in.error ? nullptr : projected(fit2->fit),
 axis-options-by-name-dropped	fitters/src/axis/axis_methods.cpp	test_fitters_axis_methods	^AxisOptions\.	return [o](const AxisInput& input) { return Fit(input, o); };	return [o](const AxisInput& input) { return Fit(input, o.validate() ? o : Options{}); };
+stop-summary-cap-ok	fitters/src/iteration.hpp	test_fitters_circle2	^(FitTermination|Registry/Circle2Methods)\.	return fit_success("iteration limit reached", iterations, cost, FitStatus::max_iterations);	return fit_success("iteration limit reached", iterations, cost, FitStatus::ok);
 CATALOGUE
 }
 
