@@ -99,6 +99,8 @@ Circle3FitFn projected(Circle2FitFn fit2) {
   };
 }
 
+// The built-in 2D circle fitters. Add a method here (one line) and it is listed by the CLI,
+// tested by tests/fitters, benchmarked and available to every experiment.
 const std::array kCircle2Methods{
     circle2_entry<fit_circle_hyper>("hyper", MethodFamily::algebraic,
                                     "Al-Sharadqah & Chernov 2009, EJS 3:886, sec. 7 (HyperSVD)",
