@@ -2,7 +2,7 @@
 # The main job: installs what is missing, builds the Release configuration, measures how a run
 # scales over threads and MPI ranks, times every fitter (arcid-bench), runs every experiment and
 # writes the report (out/report/index.html and out/report/report.md).
-#   bash scripts/main.sh            # the full run (about 12 minutes on 2 cores, build included)
+#   bash scripts/main.sh            # the full run (about 11 minutes on 2 cores, build included)
 #   bash scripts/main.sh --quick    # smoke-test sizes, shortened benchmarks
 set -euo pipefail
 cd "$(dirname "$0")/.."
