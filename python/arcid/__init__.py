@@ -120,7 +120,9 @@ def axis(distal, method="sara", proximal=None, reference=None, marker=0, **optio
     frame, the method's ``diagnostics``, and for ``two-axis`` the ``second`` axis with its D-H
     row ``dh`` and ``rms_residual``. The fit runs without the GIL. ``options`` are the
     method's by name, as ``fit_circle``'s (bcls: max_iterations, tolerance; geometric-axis and
-    two-axis: max_iterations; mfha: min_angle in radians; ``methods()`` lists them).
+    two-axis: max_iterations; mfha: min_angle in radians; arc:<p>+<c>: p's as "plane.<name>" and
+    c's as "circle.<name>", given as ``**{"circle.max_iterations": 50}``; ``methods()`` lists
+    them).
     """
     return _wrap(_arcid.axis(distal, method, proximal, reference, marker, options))
 

@@ -125,3 +125,13 @@ arcid_json_test(axis_option_echo
 arcid_cli_test(axis_option_none
   ARGS axis --method sara --distal ${FIXTURES}/hinge_distal.csv --option max_iterations=3
   EXIT 2 STDERR "method 'sara': no option 'max_iterations' \\(it takes none\\)")
+# arc:<plane>+<circle> takes its plane method's options as plane.<name>, its circle method's as
+# circle.<name>.
+arcid_cli_test(axis_option_arc_prefixes
+  ARGS axis --method arc:lm+geometric3d --distal ${FIXTURES}/hinge_distal.csv --markers toe
+       --option plane.column_scaling=false --option circle.max_iterations=7 --json
+  EXIT 0 STDOUT "\"options\": {[^}]*\"plane.column_scaling\": false[^}]*\"circle.max_iterations\": 7")
+arcid_cli_test(axis_option_arc_unprefixed
+  ARGS axis --method arc:svd+geometric3d --distal ${FIXTURES}/hinge_distal.csv
+       --option max_iterations=7
+  EXIT 2 STDERR "no option 'max_iterations' \\(its options: circle\\.max_iterations\\)")

@@ -17,13 +17,16 @@
 
 #include "arcid/core/lines.hpp"
 #include "arcid/core/units.hpp"
+#include "arcid/fitters/axis/arc.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
 #include "arcid/fitters/axis/geometric_axis.hpp"
 #include "arcid/fitters/axis/gl.hpp"
 #include "arcid/fitters/axis/mfha.hpp"
 #include "arcid/fitters/axis/two_axis_fit.hpp"
 #include "arcid/fitters/axis_method.hpp"
+#include "arcid/fitters/circle3/geometric3d.hpp"
 #include "arcid/fitters/circle3/projected.hpp"
+#include "arcid/fitters/plane/lm.hpp"
 #include "arcid/fitters/plane/svd.hpp"
 #include "arcid/generators/hinge_markers.hpp"
 
@@ -459,9 +462,10 @@ TEST(AxisOptions, ByNameListTheDefaultsAndActAsInCode) {
     EXPECT_EQ(plain.summary.iterations, by_name.summary.iterations) << m.name;
     EXPECT_EQ(plain.axis.point, by_name.axis.point) << m.name;
     EXPECT_EQ(plain.axis.direction, by_name.axis.direction) << m.name;
-    with_options += m.with_options ? 1 : 0;
+    with_options += m.with_options && !is_arc(m) ? 1 : 0;
+    EXPECT_EQ(static_cast<bool>(m.with_options), is_arc(m) || !listed.fields.empty()) << m.name;
   }
-  EXPECT_EQ(with_options, 3);  // bcls, geometric-axis, mfha
+  EXPECT_EQ(with_options, 3);  // bcls, geometric-axis, mfha (two-axis is skipped above)
   const std::vector<NamedOption> one{{"max_iterations", std::int64_t{1}}};
   const ConfiguredFit<AxisFitFn> bcls = fit_with_options(*find_axis_method("bcls"), one);
   ASSERT_FALSE(bcls.error);
@@ -496,6 +500,45 @@ TEST(AxisOptions, ByNameListTheDefaultsAndActAsInCode) {
   const ConfiguredFit<AxisFitFn> sara = fit_with_options(*find_axis_method("sara"), one);
   ASSERT_TRUE(sara.error);
   EXPECT_EQ(sara.error->message, "method 'sara': no option 'max_iterations' (it takes none)");
+}
+
+// arc:<p>+<c> takes p's options as plane.<name> and c's as circle.<name>.
+TEST(AxisOptions, ArcTakesItsTwoMethodsOptionsByPrefix) {
+  const MarkerTrajectories noisy = one_marker(noisy_arc(0.5, false, 33));
+  const AxisInput input{.distal = &noisy};
+  const AxisMethod& arc = *find_axis_method("arc:lm+geometric3d");
+  const ConfiguredFit<AxisFitFn> listed = fit_with_options(arc, {});
+  ASSERT_FALSE(listed.error);
+  std::vector<std::string> names;
+  for (const OptionField& f : listed.fields) names.push_back(f.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"plane.max_iterations", "plane.column_scaling",
+                                             "circle.max_iterations"}));
+  const std::vector<NamedOption> capped{{"plane.column_scaling", false},
+                                        {"circle.max_iterations", std::int64_t{1}}};
+  const ConfiguredFit<AxisFitFn> c = fit_with_options(arc, capped);
+  ASSERT_FALSE(c.error) << c.error->message;
+  const AxisFit by_name = c.fit(input);
+  const AxisFit in_code = fit_axis_arc(
+      input, [](Points3 p) { return fit_plane_lm(p, {.column_scaling = false}); },
+      [](Points3 p, const PlaneFitFn& plane) {
+        return fit_circle3_geometric3d(p, {.plane_fit = plane, .max_iterations = 1});
+      });
+  EXPECT_EQ(by_name.summary.status, FitStatus::max_iterations);
+  EXPECT_EQ(by_name.summary.status, in_code.summary.status);
+  EXPECT_EQ(by_name.axis.point, in_code.axis.point);
+  EXPECT_EQ(by_name.axis.direction, in_code.axis.direction);
+  const std::vector<NamedOption> bare{{"max_iterations", std::int64_t{1}}};
+  EXPECT_EQ(fit_with_options(arc, bare).error->message,
+            "method 'arc:lm+geometric3d': no option 'max_iterations' (its options: "
+            "plane.max_iterations, plane.column_scaling, circle.max_iterations)");
+  const std::vector<NamedOption> wrong{{"plane.relative_threshold", 0.1}};
+  EXPECT_EQ(fit_with_options(arc, wrong).error->message,
+            "method 'arc:lm+geometric3d': plane method 'lm': no option 'relative_threshold' "
+            "(its options: max_iterations, column_scaling)");
+  const std::vector<NamedOption> choice{{"circle.start", std::string("nowhere")}};
+  const auto projected = fit_with_options(*find_axis_method("arc:svd+projected:lm"), choice);
+  ASSERT_TRUE(projected.error);
+  EXPECT_EQ(projected.error->kind, NamedOptionsError::Kind::unknown_choice);
 }
 
 FitStatus status_of(const AxisMethod& m, const AxisInput& input) {

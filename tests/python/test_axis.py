@@ -112,3 +112,9 @@ def test_options_by_name():
         arcid.axis(hinge(), "sara", max_iterations=3)
     with pytest.raises(TypeError, match="option 'max_iterations' must be an integer"):
         arcid.axis(hinge(), "two-axis", max_iterations=2.5)
+    # arc:<plane>+<circle>: its two methods' options as plane.<name> and circle.<name>.
+    assert by_name["arc:lm+geometric3d"].options == {
+        "plane.max_iterations": 100, "plane.column_scaling": True, "circle.max_iterations": 2000}
+    noisy = hinge() + np.random.default_rng(4).normal(0.0, 0.5, hinge().shape)
+    capped = arcid.axis(noisy, "arc:lm+geometric3d", **{"circle.max_iterations": 1})
+    assert capped.status == "max_iterations" and capped.iterations == 1

@@ -5,8 +5,8 @@
 
 namespace arcid {
 
-AxisFit fit_axis_arc(const AxisInput& input, const PlaneMethod& plane,
-                     const Circle3Method& circle) {
+AxisFit fit_axis_arc(const AxisInput& input, const PlaneFitFn& plane_fit,
+                     const Circle3FitFn& circle_fit) {
   detail::AxisData data;
   if (const FitSummary s = detail::prepare_axis_data(input, {}, data); !s.ok()) {
     return detail::failed_axis(data, s);
@@ -16,7 +16,7 @@ AxisFit fit_axis_arc(const AxisInput& input, const PlaneMethod& plane,
         data, fit_failure(FitStatus::too_few_points, "the arc's marker is not in the input"));
   }
   const Eigen::Matrix3Xd points = data.observations(input.marker);
-  const Circle3Fit fit = circle.fit(points, plane.fit);
+  const Circle3Fit fit = circle_fit(points, plane_fit);
   if (!fit.summary.output_written) return detail::failed_axis(data, fit.summary);
   const double scale = data.normalization.scale;
   return detail::finish_axis(

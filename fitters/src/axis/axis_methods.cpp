@@ -1,5 +1,8 @@
 // The joint-axis family of the registry (axis_method.hpp).
 #include <algorithm>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "../options_of.hpp"
 #include "arcid/fitters/axis/arc.hpp"
@@ -26,6 +29,49 @@ AxisMethod with_options_entry(AxisMethod entry) {
   entry.fit = bind(Options{});
   entry.with_options = options_by_name<AxisFitFn>(Options{}, bind);
   return entry;
+}
+
+// Options given as <prefix><name> for one of arc:<p>+<c>'s two methods, without the prefix.
+std::vector<NamedOption> with_prefix(std::span<const NamedOption> given, std::string_view prefix) {
+  std::vector<NamedOption> out;
+  for (const NamedOption& g : given) {
+    if (g.name.starts_with(prefix)) out.push_back({g.name.substr(prefix.size()), g.value});
+  }
+  return out;
+}
+
+// arc:<p>+<c>'s options by name: p's as plane.<name>, c's as circle.<name>.
+WithOptionsFn<AxisFitFn> arc_options(const PlaneMethod& p, const Circle3Method& c) {
+  return [&p, &c](std::span<const NamedOption> given) {
+    const ConfiguredFit<PlaneFitFn> plane = detail::configured(p, with_prefix(given, "plane."));
+    const ConfiguredFit<Circle3FitFn> circle = detail::configured(c, with_prefix(given, "circle."));
+    ConfiguredFit<AxisFitFn> out;
+    for (const auto& [fields, prefix] :
+         {std::pair{&plane.fields, "plane."}, std::pair{&circle.fields, "circle."}}) {
+      for (OptionField f : *fields) {
+        f.name = prefix + f.name;
+        out.fields.push_back(std::move(f));
+      }
+    }
+    for (const NamedOption& g : given) {
+      if (!g.name.starts_with("plane.") && !g.name.starts_with("circle.")) {
+        out.error = detail::unknown_option(g, out.fields);
+        return out;
+      }
+    }
+    if (plane.error) {
+      out.error = plane.error;
+      out.error->message = "plane method '" + std::string(p.name) + "': " + plane.error->message;
+    } else if (circle.error) {
+      out.error = circle.error;
+      out.error->message = "circle method '" + c.name + "': " + circle.error->message;
+    } else {
+      out.fit = [plane_fit = plane.fit, circle_fit = circle.fit](const AxisInput& input) {
+        return fit_axis_arc(input, plane_fit, circle_fit);
+      };
+    }
+    return out;
+  };
 }
 
 }  // namespace
@@ -61,10 +107,11 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
   };
   for (const auto& p : planes) {
     for (const auto& c : circle3) {
-      methods.push_back({"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
-                         "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
-                         [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p, c); }, &p,
-                         &c});
+      methods.push_back(
+          {"arc:" + std::string(p.name) + "+" + c.name, c.family, 1, false, 1,
+           "dissertation sec. 4.2-4.3 (one marker's arc) + " + c.reference,
+           [&p, &c](const AxisInput& input) { return fit_axis_arc(input, p.fit, c.fit); }, &p, &c,
+           arc_options(p, c)});
     }
   }
   return methods;

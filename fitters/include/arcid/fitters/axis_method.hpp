@@ -90,7 +90,8 @@ struct AxisMethod {
   AxisFitFn fit = nullptr;
   const PlaneMethod* plane = nullptr;     // arc:... only
   const Circle3Method* circle = nullptr;  // arc:... only
-  // registry.hpp; empty for gl, sara, att and arc:..., which take no options by name
+  // registry.hpp; empty for gl, sara and att, which take none; arc:<p>+<c> takes p's options as
+  // plane.<name> and c's as circle.<name>
   WithOptionsFn<AxisFitFn> with_options = nullptr;
 };
 
