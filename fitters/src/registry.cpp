@@ -21,7 +21,7 @@
 #include "arcid/fitters/plane/lm.hpp"
 #include "arcid/fitters/plane/svd.hpp"
 #include "arcid/fitters/plane/tsvd_gn.hpp"
-#include "options_of.hpp"
+#include "registry_entry.hpp"
 
 namespace arcid {
 namespace {
@@ -35,61 +35,52 @@ constexpr bool kGeometricMinimum = true;
 constexpr bool kNotGeometricMinimum = false;
 
 using detail::OptionsOf;
+using detail::with_bound_options;
 
-// A registry entry runs Fit with `options` (the defaults, or a named variant's), and its
-// with_options starts from the same options, so the two cannot disagree.
+// A built-in 2D fitter (3 points, fully equivariant) with `options`: its defaults, or a named
+// variant's.
 template <auto Fit>
 Circle2Method circle2_entry(std::string_view name, MethodFamily family, std::string_view reference,
                             bool geometric_minimum, const OptionsOf<Fit>& options = {}) {
-  const auto bind = [](const OptionsOf<Fit>& o) -> Circle2FitFn {
-    return [o](Points2 points) { return Fit(points, o); };
-  };
-  return {.name = name,
-          .family = family,
-          .min_points = kCircle2MinPoints,
-          .reference = reference,
-          .fit = bind(options),
-          .invariance = kFullyInvariant,
-          .geometric_minimum = geometric_minimum,
-          .with_options = options_by_name<Circle2FitFn>(options, bind)};
+  return with_bound_options<Fit>(Circle2Method{.name = name,
+                                               .family = family,
+                                               .min_points = kCircle2MinPoints,
+                                               .reference = reference,
+                                               .fit = {},  // with_bound_options sets it
+                                               .invariance = kFullyInvariant,
+                                               .geometric_minimum = geometric_minimum},
+                                 options);
 }
 
 template <auto Fit>
 PlaneMethod plane_entry(std::string_view name, MethodFamily family, std::string_view reference) {
-  const auto bind = [](const OptionsOf<Fit>& o) -> PlaneFitFn {
-    return [o](Points3 points) { return Fit(points, o); };
-  };
-  const OptionsOf<Fit> defaults{};
-  return {.name = name,
-          .family = family,
-          .min_points = kPlaneMinPoints,
-          .reference = reference,
-          .fit = bind(defaults),
-          .invariance = kFullyInvariant,
-          .geometric_minimum = kGeometricMinimum,
-          .with_options = options_by_name<PlaneFitFn>(defaults, bind)};
+  return with_bound_options<Fit>(PlaneMethod{.name = name,
+                                             .family = family,
+                                             .min_points = kPlaneMinPoints,
+                                             .reference = reference,
+                                             .fit = {},  // with_bound_options sets it
+                                             .invariance = kFullyInvariant,
+                                             .geometric_minimum = kGeometricMinimum});
 }
 
 // A 3D circle fitter whose options carry the plane fit it runs (`plane_fit`), set per call.
 template <auto Fit>
 Circle3Method circle3_entry(std::string name, MethodFamily family, std::string reference,
                             bool geometric_minimum) {
-  const auto bind = [](const OptionsOf<Fit>& o) -> Circle3FitFn {
-    return [o](Points3 points, const PlaneFitFn& plane_fit) {
-      OptionsOf<Fit> with_plane = o;
-      with_plane.plane_fit = plane_fit;
-      return Fit(points, with_plane);
-    };
-  };
-  const OptionsOf<Fit> defaults{};
-  return {.name = std::move(name),
-          .family = family,
-          .min_points = kCircle3MinPoints,
-          .reference = std::move(reference),
-          .fit = bind(defaults),
-          .invariance = kFullyInvariant,
-          .geometric_minimum = geometric_minimum,
-          .with_options = options_by_name<Circle3FitFn>(defaults, bind)};
+  return with_bound_options(Circle3Method{.name = std::move(name),
+                                          .family = family,
+                                          .min_points = kCircle3MinPoints,
+                                          .reference = std::move(reference),
+                                          .fit = {},  // with_bound_options sets it
+                                          .invariance = kFullyInvariant,
+                                          .geometric_minimum = geometric_minimum},
+                            OptionsOf<Fit>{}, [](const OptionsOf<Fit>& o) -> Circle3FitFn {
+                              return [o](Points3 points, const PlaneFitFn& plane_fit) {
+                                OptionsOf<Fit> with_plane = o;
+                                with_plane.plane_fit = plane_fit;
+                                return Fit(points, with_plane);
+                              };
+                            });
 }
 
 // projected:<m>: the 2D fit `fit2` in the plane of `plane_fit`.

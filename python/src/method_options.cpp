@@ -15,7 +15,9 @@ namespace {
 // → text; anything else with __float__ (float, numpy floats) → double. bool is an int in Python,
 // so it is tested first.
 std::optional<OptionValue> option_value(py::handle value) {
-  static const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  // Looked up per value, not kept in a static: a static py::object would be released after the
+  // interpreter has shut down.
+  const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
   if (PyBool_Check(value.ptr()) || py::isinstance(value, numpy_bool)) {
     return PyObject_IsTrue(value.ptr()) == 1;
   }

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "../options_of.hpp"
+#include "../registry_entry.hpp"
 #include "arcid/fitters/axis/arc.hpp"
 #include "arcid/fitters/axis/att.hpp"
 #include "arcid/fitters/axis/bcls.hpp"
@@ -17,19 +17,6 @@
 
 namespace arcid {
 namespace {
-
-// An entry for fit_axis_<name>(input, options): its fit and its with_options both from the
-// default options, so they cannot disagree.
-template <auto Fit>
-AxisMethod with_options_entry(AxisMethod entry) {
-  using Options = detail::OptionsOf<Fit>;
-  const auto bind = [](const Options& o) -> AxisFitFn {
-    return [o](const AxisInput& input) { return Fit(input, o); };
-  };
-  entry.fit = bind(Options{});
-  entry.with_options = options_by_name<AxisFitFn>(Options{}, bind);
-  return entry;
-}
 
 // Options given as <prefix><name> for one of arc:<p>+<c>'s two methods, without the prefix.
 std::vector<NamedOption> with_prefix(std::span<const NamedOption> given, std::string_view prefix) {
@@ -88,22 +75,22 @@ std::vector<AxisMethod> make_axis_methods(std::span<const PlaneMethod> planes,
   std::vector<AxisMethod> methods{
       {"gl", F::algebraic, 1, false, 1, "Gamage & Lasenby 2002, J Biomech 35:87, eqs. 5-8 (hinge)",
        &fit_axis_gl},
-      with_options_entry<fit_axis_bcls>(
-          {"bcls", F::iterative, 1, false, 1,
-           "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)"}),
-      with_options_entry<fit_axis_geometric>(
-          {"geometric-axis", F::geometric, 1, false, 1,
-           "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)"}),
+      detail::with_bound_options<fit_axis_bcls>(AxisMethod{
+          "bcls", F::iterative, 1, false, 1,
+          "Halvorsen 2003, J Biomech 36:999, eqs. 30, 37, 38, 40 (bias-compensated gl)"}),
+      detail::with_bound_options<fit_axis_geometric>(AxisMethod{
+          "geometric-axis", F::geometric, 1, false, 1,
+          "Ehrig et al. 2007, J Biomech 40:2150 (geometric axis fit; Ceres, from bcls)"}),
       {"sara", F::algebraic, 3, true, 1, "Ehrig et al. 2007, J Biomech 40:2150, eq. 2 (SARA)",
        &fit_axis_sara},
       {"att", F::algebraic, 3, true, 1,
        "Ehrig et al. 2007, J Biomech 40:2150 (axis transformation technique)", &fit_axis_att},
-      with_options_entry<fit_axis_mfha>(
-          {"mfha", F::algebraic, 3, true, 1,
-           "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))"}),
-      with_options_entry<fit_axis_two_axis>(
-          {"two-axis", F::geometric, 3, true, 2,
-           "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)"}),
+      detail::with_bound_options<fit_axis_mfha>(AxisMethod{
+          "mfha", F::algebraic, 3, true, 1,
+          "Ehrig & Heller 2019, J Biomech 84:4 (mean finite helical axis, w = sin^2(phi/2))"}),
+      detail::with_bound_options<fit_axis_two_axis>(AxisMethod{
+          "two-axis", F::geometric, 3, true, 2,
+          "van den Bogert, Smith & Nigg 1994, J Biomech 27:1477 (2R fit, 12 parameters)"}),
   };
   for (const auto& p : planes) {
     for (const auto& c : circle3) {

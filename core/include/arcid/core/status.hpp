@@ -30,10 +30,9 @@ std::optional<FitStatus> fit_status_from_string(std::string_view text);
 using OptionsError = std::optional<std::string_view>;
 
 // The checks the fitters' options share. NaN fails both (every comparison with NaN is false).
-inline bool valid_iteration_cap(int max_iterations) { return max_iterations >= 1; }
 // The validate() of an iteration cap, the one check many options structs make.
 inline OptionsError check_iteration_cap(int max_iterations) {
-  if (!valid_iteration_cap(max_iterations)) return "max_iterations must be at least 1";
+  if (max_iterations < 1) return "max_iterations must be at least 1";
   return std::nullopt;
 }
 inline bool finite_nonnegative(double x) {
